@@ -1,0 +1,1 @@
+# dsp/: see docs/architecture.md

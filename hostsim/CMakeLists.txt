@@ -1,0 +1,1 @@
+# hostsim/: see docs/architecture.md

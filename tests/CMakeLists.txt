@@ -1,0 +1,23 @@
+# Host tests, one folder per source folder. GoogleTest comes from Debian's googletest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+# wimu_gtest(<name> SOURCES ... LIBS ... [LABELS ...])
+function(wimu_gtest name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${WIMU_SOURCE_ROOT})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+# Where the firmware images are, for the tests that check them (built by the lpc1768 preset).
+set(WIMU_LPC1768_BUILD_DIR ${WIMU_SOURCE_ROOT}/build/lpc1768 CACHE PATH
+    "Build directory of the lpc1768 preset, whose image the image tests check")
+
+foreach(dir bsp dsp drivers firmware hostsim tools integration)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
