@@ -16,6 +16,7 @@ set(WIMU_SOURCE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(WimuWarnings)
 include(WimuTargetCode)
+include(WimuSubdirs)
 
 if(CMAKE_CROSSCOMPILING)
   set(WIMU_BOARD "lpc1768" CACHE STRING "Board to build the firmware for (lpc1768 | mps2-an385)")

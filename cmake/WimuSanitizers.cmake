@@ -6,3 +6,12 @@ if(WIMU_SANITIZE)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
+
+# Fuzz build (preset `fuzz`, clang-14): every object gets libFuzzer coverage and ASan + UBSan;
+# the fuzz targets in tests/fuzz link the libFuzzer driver.
+option(WIMU_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+if(WIMU_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()

@@ -16,8 +16,11 @@ endfunction()
 set(WIMU_LPC1768_BUILD_DIR ${WIMU_SOURCE_ROOT}/build/lpc1768 CACHE PATH
     "Build directory of the lpc1768 preset, whose image the image tests check")
 
-foreach(dir bsp dsp drivers firmware hostsim tools integration)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+if(WIMU_FUZZ)
+  # The fuzz build (clang) holds only the fuzz targets and their short bounded runs.
+  add_subdirectory(fuzz)
+else()
+  foreach(dir bsp drivers dsp firmware hostsim tools integration)
     add_subdirectory(${dir})
-  endif()
-endforeach()
+  endforeach()
+endif()

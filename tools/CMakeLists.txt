@@ -3,12 +3,7 @@ find_package(CLI11 REQUIRED)
 
 # Each tools/<area>/ with a CMakeLists.txt is a host library (identification, I/O, plots...).
 # Areas append the libraries the executable needs to the WIMU_TOOL_LIBRARIES property.
-file(GLOB wimu_tool_areas LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(area ${wimu_tool_areas})
-  if(IS_DIRECTORY ${area} AND EXISTS ${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
-endforeach()
+wimu_add_subdirectories()
 
 # One file per sub-command; each registers itself (tools/cli/command_registry.hpp).
 file(GLOB wimu_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)

@@ -1,0 +1,131 @@
+// The BMP085 acquisition state machine. The scheduler drives it; it never sleeps or
+// busy-waits. Per sample (one call of start_sample() per 50 Hz tick):
+//
+//   [temperature due] write 0xF4=0x2E -> wait 4.5 ms + margin -> read 0xF6..0xF7 (UT)
+//   write 0xF4=0x34+(oss<<6) -> wait conversion(oss) + margin -> read 0xF6..0xF8 (UP)
+//
+// "wait" is a deadline: poll() returns at once and next_event_us() says when to call again.
+// No transfer is made to the chip while it converts. Start-up (begin()) probes the chip id,
+// optionally soft-resets, and reads the calibration, with bounded retries, the same way.
+#pragma once
+
+#include <cstdint>
+
+#include "bsp/i2c_bus.hpp"
+#include "drivers/bmp085/bmp085_calibration.hpp"
+#include "drivers/bmp085/bmp085_compensation.hpp"
+
+namespace wimu::drivers {
+
+struct Bmp085Config {
+  std::uint8_t oss = 0;                      // 0..3
+  std::uint16_t temperature_every_n = 50;    // a temperature conversion every N samples (1 s)
+  std::uint32_t sample_period_us = 20000;    // 50 Hz
+  std::uint32_t conversion_margin_us = 500;  // added to the datasheet's maximum conversion time
+  std::uint8_t max_retries = 2;              // per transfer, after the first attempt
+  std::uint16_t stuck_after_samples = 50;    // identical UP this many times -> `stuck`
+  bool soft_reset_on_begin = false;
+};
+
+enum class Bmp085ConfigStatus : std::uint8_t {
+  ok = 0,
+  oss_out_of_range,
+  conversions_exceed_period,  // e.g. oss 3 at 50 Hz: 25.5 ms > 20 ms
+  temperature_period_zero,
+};
+[[nodiscard]] const char* to_string(Bmp085ConfigStatus status);
+[[nodiscard]] Bmp085ConfigStatus check_config(const Bmp085Config& config);
+
+// Health bits reported with every sample (the telemetry carries them in its flags).
+namespace bmp085_health {
+inline constexpr std::uint16_t kBusError = 1u << 0;           // a transfer failed after retries
+inline constexpr std::uint16_t kRetried = 1u << 1;            // a transfer needed a retry
+inline constexpr std::uint16_t kNotReady = 1u << 2;           // not probed/calibrated (no data)
+inline constexpr std::uint16_t kCalibrationInvalid = 1u << 3; // calibration read was rejected
+inline constexpr std::uint16_t kOutOfRange = 1u << 4;         // outside 300..1100 hPa / -40..85 C
+inline constexpr std::uint16_t kStuck = 1u << 5;              // UP unchanged for N samples
+inline constexpr std::uint16_t kLate = 1u << 6;               // a result was read late
+inline constexpr std::uint16_t kCompensationError = 1u << 7;  // the maths refused (divisor 0)
+inline constexpr std::uint16_t kWrongChipId = 1u << 8;        // chip id != 0x55
+inline constexpr std::uint16_t kOverrun = 1u << 9;            // a tick came before the last sample ended
+// Any of these means the sample carries no valid pressure.
+inline constexpr std::uint16_t kNoData = kBusError | kNotReady | kCalibrationInvalid |
+                                         kCompensationError | kWrongChipId | kOverrun;
+}  // namespace bmp085_health
+
+struct Bmp085Sample {
+  std::uint16_t ut = 0;              // raw temperature in force for this sample
+  std::uint32_t up = 0;              // raw pressure, already >> (8 - oss)
+  std::uint8_t oss = 0;
+  bool temperature_fresh = false;    // UT was read during this sample
+  Bmp085Reading reading{};           // valid only when (health & kNoData) == 0
+  std::uint16_t health = 0;          // bmp085_health bits
+  std::uint8_t retries = 0;          // retries spent on this sample's transfers
+};
+
+struct Bmp085Counters {
+  std::uint32_t bus_errors = 0;      // transfers that failed after all retries
+  std::uint32_t retries = 0;
+  std::uint32_t late_reads = 0;
+  std::uint32_t out_of_range = 0;
+  std::uint32_t stuck_events = 0;
+  std::uint32_t probe_failures = 0;
+  std::uint32_t calibration_failures = 0;
+  std::uint32_t overruns = 0;
+};
+
+enum class Bmp085State : std::uint8_t {
+  idle,        // begin() not called, or probe/calibration failed (retry with begin())
+  probing,
+  calibrating,
+  ready,       // calibrated, waiting for start_sample()
+  sampling,
+};
+
+class Bmp085 {
+ public:
+  static constexpr std::uint8_t kDefaultAddress7 = 0x77;
+
+  explicit Bmp085(bsp::I2cBus& bus, std::uint8_t address7 = kDefaultAddress7);
+
+  // Applies `config` if check_config() accepts it; otherwise keeps the old one.
+  Bmp085ConfigStatus configure(const Bmp085Config& config);
+  [[nodiscard]] const Bmp085Config& config() const { return config_; }
+
+  // Starts probe + calibration; progress through poll(). state() ends in ready or idle.
+  void begin(std::uint32_t now_us);
+  // At each tick: starts the conversions for one sample. If the previous sample has not
+  // finished, it is abandoned and delivered flagged kOverrun.
+  void start_sample(std::uint32_t now_us);
+  // Advances the state machine; call on every event (timer, I2C completion).
+  void poll(std::uint32_t now_us);
+  // The next time poll() has something to do; only meaningful while busy().
+  [[nodiscard]] std::uint32_t next_event_us() const { return next_event_us_; }
+  [[nodiscard]] bool busy() const;
+
+  // A finished sample, once per start_sample().
+  [[nodiscard]] bool sample_available() const { return sample_available_; }
+  Bmp085Sample take_sample();
+
+  [[nodiscard]] Bmp085State state() const { return state_; }
+  [[nodiscard]] bool calibrated() const { return calibrated_; }
+  [[nodiscard]] const Bmp085Calibration& calibration() const { return calibration_; }
+  [[nodiscard]] const Bmp085Counters& counters() const { return counters_; }
+  // Health bits of the last begin() (kWrongChipId, kBusError, kCalibrationInvalid...).
+  [[nodiscard]] std::uint16_t init_health() const { return init_health_; }
+
+ private:
+  // Implementation-defined by the driver author; kept private.
+  bsp::I2cBus& bus_;
+  std::uint8_t address7_;
+  Bmp085Config config_{};
+  Bmp085State state_ = Bmp085State::idle;
+  bool calibrated_ = false;
+  bool sample_available_ = false;
+  std::uint32_t next_event_us_ = 0;
+  Bmp085Calibration calibration_{};
+  Bmp085Counters counters_{};
+  std::uint16_t init_health_ = 0;
+};
+
+}  // namespace wimu::drivers

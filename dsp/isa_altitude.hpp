@@ -1,0 +1,23 @@
+// ISA (troposphere) pressure altitude in fixed point, for a Cortex-M3 without an FPU:
+//   h = (T0 / L) * (1 - (p / p0)^(R L / g)),  T0 = 288.15 K, L = 0.0065 K/m,
+//   R = 287.058 J/(kg K), g = 9.80665 m/s^2  ->  h = 44330.77 m * (1 - (p/p0)^0.190266)
+// Integer arithmetic only (log2/exp2 or tables with interpolation); altitude in Q16.16 metres.
+// Bound (tests/dsp): |error| <= 1 mm against a double-precision evaluation of the same formula
+// for every integer p in 30000..110000 Pa and p0 in 90000..110000 Pa; strictly decreasing in p.
+#pragma once
+
+#include <cstdint>
+
+namespace wimu::dsp {
+
+inline constexpr std::int32_t kStandardSeaLevelPa = 101325;
+inline constexpr std::int32_t kIsaMinPressurePa = 30000;
+inline constexpr std::int32_t kIsaMaxPressurePa = 110000;
+inline constexpr std::int32_t kIsaMinP0Pa = 90000;
+inline constexpr std::int32_t kIsaMaxP0Pa = 110000;
+
+// False (and `altitude_q16_m` untouched) outside the domain above.
+bool isa_altitude_q16_m(std::int32_t pressure_pa, std::int32_t p0_pa,
+                        std::int32_t& altitude_q16_m);
+
+}  // namespace wimu::dsp
