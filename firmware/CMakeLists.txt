@@ -1,13 +1,6 @@
-# The application: one main per board.
-if(CMAKE_CROSSCOMPILING AND WIMU_BOARD STREQUAL "lpc1768")
-  include(WimuFirmware)
-  add_executable(wimu-lpc1768 main_lpc1768.cpp)
-  set_target_properties(wimu-lpc1768 PROPERTIES OUTPUT_NAME wimu-lpc1768.elf SUFFIX "")
-  wimu_target_code(wimu-lpc1768)
-  # The startup objects are only referenced through the vector table, so the whole archive is
-  # linked; --gc-sections still drops what nothing reaches.
-  target_link_libraries(wimu-lpc1768 PRIVATE -Wl,--whole-archive wimu_bsp_lpc1768
-                        -Wl,--no-whole-archive)
-  wimu_firmware_image(wimu-lpc1768 LINKER_SCRIPT ${WIMU_LPC1768_LINKER_SCRIPT} LPC17XX
-                      FLASH_BUDGET 32768 RAM_BUDGET 8192)
+# The application (portable, every build) and one main per board (firmware/boards/<board>.cmake
+# adds the image for the board being built).
+file(GLOB wimu_board_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/boards/*.cmake)
+if(CMAKE_CROSSCOMPILING)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/boards/${WIMU_BOARD}.cmake)
 endif()

@@ -12,6 +12,20 @@ function(wimu_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+# wimu_benchmark(<name> SOURCES ... LIBS ...): a Google Benchmark executable. Performance is
+# read from `build/release/<name>` (preset release); the test run only checks that it runs
+# (label `bench`, minimal time), it never asserts a timing.
+find_package(benchmark REQUIRED)
+function(wimu_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark benchmark::benchmark_main)
+  target_include_directories(${name} PRIVATE ${WIMU_SOURCE_ROOT})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+  add_test(NAME bench.${name} COMMAND ${name} --benchmark_min_time=0.001)
+  set_tests_properties(bench.${name} PROPERTIES LABELS "bench")
+endfunction()
+
 # Where the firmware images are, for the tests that check them (built by the lpc1768 preset).
 set(WIMU_LPC1768_BUILD_DIR ${WIMU_SOURCE_ROOT}/build/lpc1768 CACHE PATH
     "Build directory of the lpc1768 preset, whose image the image tests check")

@@ -1,0 +1,51 @@
+// What a board hands the application: its bus, link, clock, store and (optionally) CAN, plus
+// what it knows about the last reset. The application is written once against these and runs
+// unchanged on the LPC1768, the QEMU mps2-an385 and the PC (hostsim).
+#pragma once
+
+#include <cstdint>
+
+#include "bsp/byte_stream.hpp"
+#include "bsp/can_bus.hpp"
+#include "bsp/clock.hpp"
+#include "bsp/i2c_bus.hpp"
+#include "bsp/nv_store.hpp"
+
+namespace wimu::fw {
+
+enum class ResetCause : std::uint8_t {
+  power_on = 0,
+  external = 1,   // reset pin
+  watchdog = 2,
+  fault = 3,      // a fault handler recorded a fault and reset the unit
+  brown_out = 4,
+  software = 5,
+  unknown = 6,
+};
+
+struct ResetReport {
+  ResetCause cause = ResetCause::power_on;
+  // Valid when cause == fault: what the fault handler recorded in no-init RAM.
+  std::uint32_t fault_pc = 0;
+  std::uint32_t fault_lr = 0;
+  std::uint32_t fault_cfsr = 0;
+};
+
+struct BuildInfo {
+  std::uint8_t version_major = 0;
+  std::uint8_t version_minor = 1;
+  std::uint8_t version_patch = 0;
+  std::uint32_t build_id = 0;  // e.g. the first 8 hex digits of the git commit
+};
+
+struct BoardServices {
+  bsp::I2cBus& i2c;
+  bsp::ByteStream& link;        // the Bluetooth UART (or its stand-in)
+  const bsp::Clock& clock;
+  bsp::NvStore& settings_store;
+  bsp::CanBus* can = nullptr;   // optional second telemetry output
+  ResetReport reset{};
+  BuildInfo build{};
+};
+
+}  // namespace wimu::fw
