@@ -1,1 +1,13 @@
-# drivers/: see docs/architecture.md
+# drivers/: the BMP085 driver (register map, calibration, pure compensation, acquisition state
+# machine). Board code: compiled with wimu_target_code() (no exceptions, no RTTI) everywhere.
+add_library(wimu_drivers STATIC
+  bmp085/bmp085_calibration.cpp
+  bmp085/bmp085_compensation.cpp
+)
+wimu_target_code(wimu_drivers)
+target_link_libraries(wimu_drivers PUBLIC wimu_bsp_interfaces)
+
+if(WIMU_HOST_BUILD)
+  # `wimu compensate` (tools/commands/compensate.cpp) calls the compensation.
+  set_property(GLOBAL APPEND PROPERTY WIMU_TOOL_LIBRARIES wimu_drivers)
+endif()

@@ -16,6 +16,9 @@ enum class CompensationStatus : std::uint8_t {
   pressure_divisor_zero,     // B4 == 0 for this UT
   oss_out_of_range,          // oss > 3
   up_out_of_range,           // UP >= 2^(16 + oss)
+  // Added by the driver: the pressure does not fit 32 bits (only for extreme calibrations far
+  // from any real unit), or a Bmp085Temperature whose b5 compensate_temperature() cannot make.
+  result_out_of_range,
 };
 
 [[nodiscard]] const char* to_string(CompensationStatus status);
@@ -37,6 +40,7 @@ CompensationStatus compensate_temperature(const Bmp085Calibration& cal, std::uin
 CompensationStatus compensate_pressure(const Bmp085Calibration& cal,
                                        const Bmp085Temperature& temperature, std::uint32_t up,
                                        std::uint8_t oss, std::int32_t& pressure_pa);
+// On any status but ok the output is left untouched: check the status, never the number.
 // Both halves: what `wimu compensate` and the replay call.
 CompensationStatus compensate(const Bmp085Calibration& cal, std::uint16_t ut, std::uint32_t up,
                               std::uint8_t oss, Bmp085Reading& out);
