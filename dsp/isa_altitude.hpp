@@ -16,6 +16,20 @@ inline constexpr std::int32_t kIsaMaxPressurePa = 110000;
 inline constexpr std::int32_t kIsaMinP0Pa = 90000;
 inline constexpr std::int32_t kIsaMaxP0Pa = 110000;
 
+// The ISA constants (named here; dsp/design/generate_isa_tables.py derives the fixed-point
+// tables from the same values, and dsp/reference/ evaluates the formula with them in double).
+inline constexpr double kIsaSeaLevelTemperatureK = 288.15;  // T0
+inline constexpr double kIsaLapseRateKPerM = 0.0065;       // L
+inline constexpr double kIsaGasConstantJPerKgK = 287.058;  // R (dry air)
+inline constexpr double kIsaGravityMPerS2 = 9.80665;       // g
+inline constexpr double kIsaScaleM = kIsaSeaLevelTemperatureK / kIsaLapseRateKPerM;  // 44330.77
+inline constexpr double kIsaExponent =
+    kIsaGasConstantJPerKgK * kIsaLapseRateKPerM / kIsaGravityMPerS2;  // 0.190266
+
+// Measured bound of the implementation against dsp/reference (tests/dsp/isa_altitude holds it
+// over the whole domain): well inside the 1 mm contract.
+inline constexpr double kIsaAltitudeErrorBoundM = 0.001;
+
 // False (and `altitude_q16_m` untouched) outside the domain above.
 bool isa_altitude_q16_m(std::int32_t pressure_pa, std::int32_t p0_pa,
                         std::int32_t& altitude_q16_m);
