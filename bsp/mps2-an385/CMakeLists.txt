@@ -10,10 +10,16 @@ if(CMAKE_CROSSCOMPILING AND WIMU_BOARD STREQUAL "mps2-an385")
     semihosting.cpp
     cmsdk_uart_stream.cpp
     cmsdk_timer_clock.cpp
+    ram_nv_store.cpp
   )
   wimu_target_code(wimu_bsp_mps2_an385)
   target_link_libraries(wimu_bsp_mps2_an385 PUBLIC wimu_bsp_interfaces)
   set(WIMU_MPS2_AN385_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385.ld CACHE INTERNAL "")
+  # The floating-point yardstick tools/m3-profile measures beside the fixed-point path.
+  add_library(wimu_mps2_float_reference STATIC profile/float_reference_chain.cpp)
+  wimu_target_code(wimu_mps2_float_reference)
+  target_link_libraries(wimu_mps2_float_reference PUBLIC m)
+
   # Tools that need the board's scripts (trace generation) find them here.
   set(WIMU_MPS2_AN385_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
 

@@ -1,0 +1,111 @@
+"""Executed-instruction accounting from QEMU's `-d in_asm,exec,nochain` log.
+
+`in_asm` prints every translation block (TB) once, when QEMU translates it: its guest
+instructions with their addresses. `exec` with `nochain` prints one `Trace` line each time a TB
+runs (chaining off, so no TB runs without a line). Instructions executed = sum over Trace lines
+of the length of that TB. Guest code is never modified, so a TB is identified by its start pc;
+a re-translation replaces the listing.
+
+Attribution to stages is inclusive, through a shadow call stack: a TB ending in BL/BLX pushes a
+frame (callee entry, return address = the instruction after the call); a TB starting at the
+return address of a frame on the stack pops back to it. A frame's category is the stage of its
+callee when the callee is a stage root, else its caller's, so a stage includes the library
+helpers it calls (__aeabi_*, powf, memcpy). Tail calls (B to another function) stay in the
+caller's frame. Interrupts are not modelled: the profiled image enables none.
+
+Exclusive counts per function (by the address of each instruction) are kept as well.
+"""
+import re
+from collections import Counter
+
+_INSN = re.compile(r"^0x([0-9a-f]+):\s+([0-9a-f]{4})( [0-9a-f]{4})?\s+(\S+)")
+_TRACE = re.compile(r"^Trace \d+: \S+ \[[0-9a-f]+/([0-9a-f]+)/")
+_CALL = re.compile(r"^blx?(eq|ne|cs|hs|cc|lo|mi|pl|vs|vc|hi|ls|ge|lt|gt|le|al)?(\.w)?$")
+
+
+class TraceBlock:
+    __slots__ = ("pc", "count", "call_return", "per_function")
+
+    def __init__(self, pc, insns, symbols):
+        self.pc = pc
+        self.count = len(insns)
+        last_addr, last_size, last_mnemonic = insns[-1]
+        self.call_return = last_addr + last_size if _CALL.match(last_mnemonic) else None
+        per = Counter()
+        for addr, _, _ in insns:
+            per[symbols.function_at(addr)] += 1
+        self.per_function = list(per.items())
+
+
+class Accounting:
+    def __init__(self, symbols, stage_of_function):
+        """stage_of_function(name) -> stage name, or None when `name` is no stage root."""
+        self.symbols = symbols
+        self.stage_of_function = stage_of_function
+        self.stage_instructions = Counter()
+        self.function_instructions = Counter()
+        self.calls = Counter()            # calls of each function by BL/BLX
+        self.instructions = 0
+        self.blocks_executed = 0
+        self.unknown_blocks = 0
+        self._blocks = {}
+        self._stage_cache = {}
+        # frames: (return_address, category)
+        self._stack = [(None, "outside")]
+        self._pending_call = None
+
+    def _stage(self, name):
+        if name not in self._stage_cache:
+            self._stage_cache[name] = self.stage_of_function(name)
+        return self._stage_cache[name]
+
+    def feed(self, lines):
+        pending = None  # instructions of the TB listing being read
+        for line in lines:
+            if pending is not None:
+                m = _INSN.match(line)
+                if m:
+                    size = 4 if m.group(3) else 2
+                    pending.append((int(m.group(1), 16), size, m.group(4)))
+                    continue
+                if pending:
+                    block = TraceBlock(pending[0][0], pending, self.symbols)
+                    self._blocks[block.pc] = block
+                pending = None
+            if line.startswith("Trace "):
+                m = _TRACE.match(line)
+                if m:
+                    self._execute(int(m.group(1), 16))
+            elif line.startswith("IN:"):
+                pending = []
+        if pending:
+            block = TraceBlock(pending[0][0], pending, self.symbols)
+            self._blocks[block.pc] = block
+
+    def _execute(self, pc):
+        block = self._blocks.get(pc)
+        if block is None:
+            self.unknown_blocks += 1
+            return
+        stack = self._stack
+        if self._pending_call is not None:
+            return_address, caller_category = self._pending_call
+            self._pending_call = None
+            callee = self.symbols.entry_name(pc) or self.symbols.function_at(pc)
+            self.calls[callee] += 1
+            stage = self._stage(callee)
+            stack.append((return_address, stage if stage is not None else caller_category))
+        else:
+            # A return lands on the instruction after a call still on the stack.
+            for depth in range(len(stack) - 1, 0, -1):
+                if stack[depth][0] == pc:
+                    del stack[depth:]
+                    break
+        category = stack[-1][1]
+        self.blocks_executed += 1
+        self.instructions += block.count
+        self.stage_instructions[category] += block.count
+        for name, count in block.per_function:
+            self.function_instructions[name] += count
+        if block.call_return is not None:
+            self._pending_call = (block.call_return, category)
