@@ -1,15 +1,23 @@
 # dsp/: fixed-point altitude, moving average, whitening IIR, bias capture and the method chain.
 # Pure, portable, per-sample code for the board (and bit-identical on the PC): no dependencies.
 add_library(wimu_dsp STATIC
+  bias_capture.cpp
   isa_altitude.cpp
+  method_chain.cpp
+  moving_average.cpp
+  whitening_filter.cpp
 )
 wimu_target_code(wimu_dsp)
 
 if(WIMU_HOST_BUILD)
-  # Host-only, double precision: double references of every stage (dsp/reference/, header-only)
-  # and the whitening-filter design shared with the tools (dsp/design/).
-  add_library(wimu_dsp_design INTERFACE)
-  target_include_directories(wimu_dsp_design INTERFACE ${WIMU_SOURCE_ROOT})
-  target_link_libraries(wimu_dsp_design INTERFACE wimu_dsp)
+  # Host-only, double precision: the whitening-filter design and the ARMA -> noise-model maps
+  # shared with the tools (dsp/design/), and the double references of every stage
+  # (dsp/reference/, header-only), used by the tests and the tools.
+  add_library(wimu_dsp_design STATIC
+    design/noise_model_map.cpp
+    design/whitening_design.cpp
+  )
+  target_include_directories(wimu_dsp_design PUBLIC ${WIMU_SOURCE_ROOT})
+  target_link_libraries(wimu_dsp_design PUBLIC wimu_dsp)
   set_property(GLOBAL APPEND PROPERTY WIMU_TOOL_LIBRARIES wimu_dsp wimu_dsp_design)
 endif()

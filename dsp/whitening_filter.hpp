@@ -10,6 +10,19 @@
 
 namespace wimu::dsp {
 
+// Input range of the fixed-point filter: |x| <= 2^14 m (kWhiteningInputLimitQ16), which holds
+// the whole ISA altitude range (-1725..9710 m over the p and p0 domains); a sample beyond it is
+// clamped to the limit and counted (saturated_inputs()). With is_usable() coefficients every
+// output is bounded by 1.99 * 2^14 m, so neither the Q16.45 state nor the output can overflow.
+inline constexpr std::int32_t kWhiteningInputLimitQ16 = std::int32_t{1} << 30;
+// is_usable() limits: pole radius <= 1 - 2^-10 and impulse-response l1 norm < 1.99.
+inline constexpr std::int64_t kMaxWhiteningPoleQ29 = (std::int64_t{1} << 29) - (std::int64_t{1} << 19);
+inline constexpr std::int64_t kMaxWhiteningL1NormQ29 = (std::int64_t{199} << 29) / 100;
+
+// Bound (tests/dsp/whitening_filter): every output within 1 mm of a double-precision filter
+// with the same (quantised) coefficients, on realistic noise, ramps, stairs, steps and impulses
+// across the whole input range; the measured difference is one rounding (<= 0.5 LSB + 1e-9 m).
+
 struct WhiteningCoefficientsQ29 {
   std::int32_t b0_q29 = 0;
   std::int32_t b1_q29 = 0;
@@ -32,12 +45,17 @@ class WhiteningFilter {
   [[nodiscard]] const WhiteningCoefficientsQ29& coefficients() const { return coefficients_; }
   void reset();
   std::int32_t push(std::int32_t sample_q16_m);
+  // Inputs clamped to +-kWhiteningInputLimitQ16 since construction.
+  [[nodiscard]] std::uint32_t saturated_inputs() const { return saturated_inputs_; }
 
  private:
+  void prime(std::int32_t sample_q16_m);
+
   WhiteningCoefficientsQ29 coefficients_ = kPaperWhiteningQ29;
   // Private state layout is the implementation's choice.
   std::int32_t previous_input_q16_m_ = 0;
-  std::int64_t previous_output_wide_ = 0;
+  std::int64_t previous_output_wide_ = 0;  // y[n-1] in Q16.45 (Q16.16 input x Q2.29)
+  std::uint32_t saturated_inputs_ = 0;
   bool primed_ = false;
 };
 

@@ -1,0 +1,78 @@
+#include "dsp/method_chain.hpp"
+
+namespace wimu::dsp {
+
+char method_letter(Method method) {
+  switch (method) {
+    case Method::a:
+      return 'A';
+    case Method::b:
+      return 'B';
+    case Method::c:
+      return 'C';
+  }
+  return '?';
+}
+
+bool method_from_letter(char letter, Method& out) {
+  switch (letter) {
+    case 'A':
+    case 'a':
+      out = Method::a;
+      return true;
+    case 'B':
+    case 'b':
+      out = Method::b;
+      return true;
+    case 'C':
+    case 'c':
+      out = Method::c;
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool MethodChain::configure(const ChainConfig& config) {
+  const bool method_ok =
+      config.method == Method::a || config.method == Method::b || config.method == Method::c;
+  if (!method_ok || config.ma_length == 0 || config.ma_length > kMaxMovingAverageLength ||
+      !is_usable(config.whitening) || config.bias_samples == 0) {
+    return false;
+  }
+  // Every part was checked above, so none of these can fail and leave a half-applied config.
+  moving_average_.set_length(config.ma_length);
+  whitening_.set_coefficients(config.whitening);
+  bias_.set_samples(config.bias_samples);
+  config_ = config;
+  reset();
+  return true;
+}
+
+void MethodChain::reset() {
+  moving_average_.reset();
+  whitening_.reset();
+  bias_.restart();
+}
+
+void MethodChain::rezero() { bias_.restart(); }
+
+ChainOutput MethodChain::push(std::int32_t altitude_q16_m) {
+  ChainOutput out;
+  switch (config_.method) {
+    case Method::a:
+      out.filtered_q16_m = altitude_q16_m;
+      break;
+    case Method::b:
+      out.filtered_q16_m = moving_average_.push(altitude_q16_m);
+      break;
+    case Method::c:
+      out.filtered_q16_m = whitening_.push(moving_average_.push(altitude_q16_m));
+      break;
+  }
+  out.relative_q16_m = bias_.push(out.filtered_q16_m);
+  out.relative_valid = bias_.valid();
+  return out;
+}
+
+}  // namespace wimu::dsp
