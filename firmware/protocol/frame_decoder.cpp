@@ -1,0 +1,91 @@
+#include "firmware/protocol/frame_decoder.hpp"
+
+#include "firmware/protocol/byte_order.hpp"
+#include "firmware/protocol/crc16.hpp"
+
+namespace wimu::fw::protocol {
+
+void FrameDecoder::reset() {
+  raw_length_ = 0;
+  wire_bytes_ = 0;
+  block_remaining_ = 0;
+  block_code_ = 0;
+  overflow_ = false;
+}
+
+DecodeResult FrameDecoder::push(std::uint8_t byte) {
+  if (byte == kFrameDelimiter) {
+    const DecodeResult result = finish();
+    reset();
+    return result;
+  }
+  ++wire_bytes_;
+  if (overflow_) {
+    return DecodeResult::none;
+  }
+  if (block_remaining_ == 0) {
+    // A code byte. The block before it ended in an implied zero unless it was a full block.
+    if (block_code_ != 0 && block_code_ != 0xFF) {
+      if (raw_length_ == kMaxRawFrameBytes) {
+        overflow_ = true;
+        return DecodeResult::none;
+      }
+      raw_[raw_length_++] = 0;
+    }
+    block_code_ = byte;
+    block_remaining_ = static_cast<std::uint8_t>(byte - 1u);
+    return DecodeResult::none;
+  }
+  if (raw_length_ == kMaxRawFrameBytes) {
+    overflow_ = true;
+    return DecodeResult::none;
+  }
+  raw_[raw_length_++] = byte;
+  --block_remaining_;
+  return DecodeResult::none;
+}
+
+DecodeResult FrameDecoder::finish() {
+  if (wire_bytes_ == 0) {
+    return DecodeResult::none;  // empty frame: a flush, not an error
+  }
+  const std::uint32_t wire_bytes = static_cast<std::uint32_t>(wire_bytes_ + 1u);
+  auto reject = [&](std::uint32_t& counter) {
+    ++counter;
+    stats_.bytes_discarded += wire_bytes;
+    return DecodeResult::rejected;
+  };
+  if (overflow_) {
+    return reject(stats_.too_long);
+  }
+  if (block_remaining_ != 0) {
+    return reject(stats_.bad_cobs);
+  }
+  if (raw_length_ < kFrameOverheadBytes) {
+    return reject(stats_.too_short);
+  }
+  const std::size_t crc_at = raw_length_ - kFrameCrcBytes;
+  if (crc16_ccitt_false(raw_, crc_at) != get_u16(&raw_[crc_at])) {
+    return reject(stats_.bad_crc);
+  }
+  if (raw_[1] != kProtocolVersion) {
+    return reject(stats_.bad_version);
+  }
+  const std::uint8_t type = raw_[0];
+  if (!is_known_type(type) || (accepted_types_ & type_bit(static_cast<MessageType>(type))) == 0) {
+    return reject(stats_.unknown_type);
+  }
+  const std::size_t payload_length = crc_at - kFrameHeaderBytes;
+  if (!payload_length_ok(static_cast<MessageType>(type), payload_length)) {
+    return reject(stats_.bad_length);
+  }
+  frame_.type = static_cast<MessageType>(type);
+  frame_.version = raw_[1];
+  frame_.sequence = get_u16(&raw_[2]);
+  frame_.payload = &raw_[kFrameHeaderBytes];
+  frame_.payload_length = payload_length;
+  ++stats_.frames_ok;
+  return DecodeResult::frame;
+}
+
+}  // namespace wimu::fw::protocol

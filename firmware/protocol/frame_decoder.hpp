@@ -1,0 +1,68 @@
+// Incremental frame decoder: one byte at a time, fixed buffers, no heap. It undoes COBS as the
+// bytes arrive, and at each 0x00 delimiter checks the frame: COBS structure, length, CRC,
+// version, type (against the set of types this end accepts) and payload length for the type.
+// A rejected frame is counted by kind and dropped; decoding starts afresh after the
+// delimiter, so any loss or corruption costs at most the frames it touches.
+//
+// Rejections are checked in this order, so each bad frame is counted once, under the first
+// rule it breaks: too_long, bad_cobs, too_short, bad_crc, bad_version, unknown_type,
+// bad_length. An empty frame (two delimiters in a row) is not an error: senders may use a
+// leading delimiter to flush a receiver.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/protocol/frame.hpp"
+
+namespace wimu::fw::protocol {
+
+struct DecoderStats {
+  std::uint32_t frames_ok = 0;
+  std::uint32_t too_long = 0;      // more bytes than the longest frame before the delimiter
+  std::uint32_t bad_cobs = 0;      // the delimiter came inside a COBS block
+  std::uint32_t too_short = 0;     // shorter than header + CRC
+  std::uint32_t bad_crc = 0;
+  std::uint32_t bad_version = 0;
+  std::uint32_t unknown_type = 0;  // not a type of this protocol, or not accepted at this end
+  std::uint32_t bad_length = 0;    // payload length wrong for the type
+  std::uint32_t bytes_discarded = 0;  // wire bytes of rejected frames (delimiters included)
+
+  [[nodiscard]] std::uint32_t frames_rejected() const {
+    return too_long + bad_cobs + too_short + bad_crc + bad_version + unknown_type + bad_length;
+  }
+};
+
+enum class DecodeResult : std::uint8_t {
+  none = 0,      // byte taken, no frame finished
+  frame = 1,     // a valid frame is available through frame()
+  rejected = 2,  // a delimiter ended a bad frame (counted in stats())
+};
+
+class FrameDecoder {
+ public:
+  explicit FrameDecoder(std::uint32_t accepted_types = kAllTypes)
+      : accepted_types_(accepted_types) {}
+
+  DecodeResult push(std::uint8_t byte);
+  // The last frame for which push() returned DecodeResult::frame; valid until the next push().
+  [[nodiscard]] const Frame& frame() const { return frame_; }
+  [[nodiscard]] const DecoderStats& stats() const { return stats_; }
+  // Forgets a partial frame (not counted) and starts at the next byte.
+  void reset();
+
+ private:
+  DecodeResult finish();
+
+  std::uint32_t accepted_types_;
+  std::uint8_t raw_[kMaxRawFrameBytes] = {};
+  std::size_t raw_length_ = 0;
+  std::size_t wire_bytes_ = 0;      // encoded bytes of the current frame so far
+  std::uint8_t block_remaining_ = 0;  // data bytes left in the current COBS block
+  std::uint8_t block_code_ = 0;       // code byte of the current block (0: none yet)
+  bool overflow_ = false;
+  Frame frame_{};
+  DecoderStats stats_{};
+};
+
+}  // namespace wimu::fw::protocol

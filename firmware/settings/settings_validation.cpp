@@ -1,0 +1,59 @@
+#include "firmware/settings/settings_validation.hpp"
+
+#include "dsp/moving_average.hpp"
+
+namespace wimu::fw::settings {
+
+namespace {
+SettingStatus in_range(bool ok) { return ok ? SettingStatus::ok : SettingStatus::out_of_range; }
+}  // namespace
+
+SettingStatus check_method(std::uint8_t method_code) { return in_range(method_code <= 2); }
+
+SettingStatus check_ma_length(std::uint16_t ma_length) {
+  return in_range(ma_length >= 1 && ma_length <= dsp::kMaxMovingAverageLength);
+}
+
+SettingStatus check_oss(std::uint8_t oss, std::uint32_t sample_period_us) {
+  if (oss > kMaxOss) {
+    return SettingStatus::out_of_range;
+  }
+  return sample_conversion_us(oss) <= sample_period_us ? SettingStatus::ok
+                                                       : SettingStatus::oss_exceeds_sample_period;
+}
+
+SettingStatus check_whitening(const dsp::WhiteningCoefficientsQ29& coefficients) {
+  return in_range(dsp::is_usable(coefficients));
+}
+
+SettingStatus check_p0(std::int32_t p0_pa) {
+  return in_range(p0_pa >= dsp::kIsaMinP0Pa && p0_pa <= dsp::kIsaMaxP0Pa);
+}
+
+SettingStatus check_can_node_id(std::uint8_t node_id) {
+  return in_range(node_id >= kMinCanNodeId && node_id <= kMaxCanNodeId);
+}
+
+SettingStatus check_temperature_period(std::uint16_t samples) {
+  return in_range(samples >= 1 && samples <= kMaxTemperaturePeriodSamples);
+}
+
+SettingStatus check_settings(const Settings& settings) {
+  const SettingStatus checks[] = {
+      check_method(static_cast<std::uint8_t>(settings.method)),
+      check_ma_length(settings.ma_length),
+      check_oss(settings.oss),
+      check_whitening(settings.whitening),
+      check_p0(settings.p0_pa),
+      check_can_node_id(settings.can_node_id),
+      check_temperature_period(settings.temperature_period_samples),
+  };
+  for (const SettingStatus status : checks) {
+    if (status != SettingStatus::ok) {
+      return status;
+    }
+  }
+  return SettingStatus::ok;
+}
+
+}  // namespace wimu::fw::settings

@@ -1,0 +1,49 @@
+// Range checks for every setting, shared by the command parser (a bad command changes
+// nothing), the settings store (a record with a value out of range is not loaded) and the
+// application (before it applies a setting to the driver or the DSP).
+#pragma once
+
+#include <cstdint>
+
+#include "firmware/settings/settings.hpp"
+
+namespace wimu::fw::settings {
+
+enum class SettingStatus : std::uint8_t {
+  ok = 0,
+  out_of_range,
+  oss_exceeds_sample_period,  // the conversions of one sample do not fit the sample period
+};
+
+inline constexpr std::uint8_t kMaxOss = 3;
+inline constexpr std::uint8_t kMinCanNodeId = 1;    // CANopen-style node ids 1..127
+inline constexpr std::uint8_t kMaxCanNodeId = 127;
+inline constexpr std::uint16_t kMaxTemperaturePeriodSamples = 3000;  // one minute at 50 Hz
+
+// Datasheet (rev 1.3, table 8) maximum conversion times, and the margin the driver adds to
+// each (drivers/bmp085/bmp085_acquisition.hpp, Bmp085Config::conversion_margin_us).
+inline constexpr std::uint32_t kTemperatureConversionMaxUs = 4500;
+inline constexpr std::uint32_t kPressureConversionMaxUs[4] = {4500, 7500, 13500, 25500};
+inline constexpr std::uint32_t kConversionMarginUs = 500;
+
+// Worst-case conversion time of one sample at `oss`: a temperature conversion (due once per
+// temperature period, in the same tick) followed by the pressure conversion, each with margin.
+[[nodiscard]] constexpr std::uint32_t sample_conversion_us(std::uint8_t oss) {
+  return kTemperatureConversionMaxUs + kConversionMarginUs + kPressureConversionMaxUs[oss & 3u] +
+         kConversionMarginUs;
+}
+
+[[nodiscard]] SettingStatus check_method(std::uint8_t method_code);  // 0 A, 1 B, 2 C
+[[nodiscard]] SettingStatus check_ma_length(std::uint16_t ma_length);
+// out_of_range above kMaxOss; oss_exceeds_sample_period when the conversions do not fit
+// (oss 3 at 50 Hz: 4.5 + 25.5 ms > 20 ms).
+[[nodiscard]] SettingStatus check_oss(std::uint8_t oss,
+                                      std::uint32_t sample_period_us = kSamplePeriodUs);
+[[nodiscard]] SettingStatus check_whitening(const dsp::WhiteningCoefficientsQ29& coefficients);
+[[nodiscard]] SettingStatus check_p0(std::int32_t p0_pa);
+[[nodiscard]] SettingStatus check_can_node_id(std::uint8_t node_id);
+[[nodiscard]] SettingStatus check_temperature_period(std::uint16_t samples);
+// The first failing check of all of the above, in field order.
+[[nodiscard]] SettingStatus check_settings(const Settings& settings);
+
+}  // namespace wimu::fw::settings
