@@ -1,0 +1,1 @@
+wimu_gtest(test_command_text SOURCES test_command_text.cpp LIBS wimu_link_tools)

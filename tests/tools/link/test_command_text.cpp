@@ -1,0 +1,97 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "tools/cli/command_registry.hpp"
+#include "tools/link/command_text.hpp"
+
+namespace wimu::tools {
+namespace {
+
+namespace protocol = fw::protocol;
+
+protocol::Command parse(std::initializer_list<const char*> words) {
+  std::vector<std::string> v;
+  for (const char* w : words) v.emplace_back(w);
+  return parse_command_words(v);
+}
+
+TEST(CommandText, EveryVerbMakesItsCommand) {
+  EXPECT_EQ(parse({"method", "C"}), protocol::make_set_method(dsp::Method::c));
+  EXPECT_EQ(parse({"method", "a"}), protocol::make_set_method(dsp::Method::a));
+  EXPECT_EQ(parse({"ma", "16"}), protocol::make_set_ma_length(16));
+  EXPECT_EQ(parse({"oss", "2"}), protocol::make_set_oss(2));
+  EXPECT_EQ(parse({"p0", "100000"}), protocol::make_set_p0(100000));
+  EXPECT_EQ(parse({"node", "17"}), protocol::make_set_can_node_id(17));
+  EXPECT_EQ(parse({"tperiod", "25"}), protocol::make_set_temperature_period(25));
+  EXPECT_EQ(parse({"rezero"}), protocol::make_rezero());
+  EXPECT_EQ(parse({"info"}), protocol::make_request_info());
+  EXPECT_EQ(parse({"save"}), protocol::make_save_settings());
+  dsp::WhiteningCoefficientsQ29 c{536870912, -500000000, -400000000};
+  EXPECT_EQ(parse({"filter", "536870912", "-500000000", "-400000000"}),
+            protocol::make_set_filter(c));
+}
+
+TEST(CommandText, OutOfRangeValuesPassTheFormCheckSoTheUnitCanRefuseThem) {
+  // The text layer checks form only; oss 3 reaches the unit, which answers with an error.
+  EXPECT_EQ(parse({"oss", "3"}), protocol::make_set_oss(3));
+  EXPECT_EQ(parse({"ma", "0"}), protocol::make_set_ma_length(0));
+}
+
+TEST(CommandText, BadFormsAreRejectedWithTheWord) {
+  EXPECT_THROW(parse({"methd", "C"}), Error);
+  EXPECT_THROW(parse({"method", "D"}), Error);
+  EXPECT_THROW(parse({"method"}), Error);
+  EXPECT_THROW(parse({"ma", "sixteen"}), Error);
+  EXPECT_THROW(parse({"ma", "16x"}), Error);
+  EXPECT_THROW(parse({"ma", "70000"}), Error);  // does not fit the u16 field
+  EXPECT_THROW(parse({"oss", "-1"}), Error);
+  EXPECT_THROW(parse({"rezero", "now"}), Error);
+  EXPECT_THROW(parse({"filter", "1", "2"}), Error);
+  EXPECT_THROW(parse({"filter", "/nonexistent/filter.json"}), Error);
+  try {
+    parse({"method", "D"});
+  } catch (const Error& e) {
+    EXPECT_NE(std::string{e.what()}.find("'D'"), std::string::npos) << e.what();
+  }
+}
+
+class CommandsFile : public ::testing::Test {
+ protected:
+  std::string write(const std::string& text) {
+    std::ofstream(path_) << text;
+    return path_;
+  }
+  void TearDown() override { std::remove(path_.c_str()); }
+  std::string path_ = ::testing::TempDir() + "wimu_commands_test.txt";
+};
+
+TEST_F(CommandsFile, ReadsTimedCommandsSkippingCommentsAndBlanks) {
+  const auto commands = read_commands_file(write("# demo\n\n10.0 rezero\n30 method C  # switch\n"));
+  ASSERT_EQ(commands.size(), 2u);
+  EXPECT_DOUBLE_EQ(commands[0].time_s, 10.0);
+  EXPECT_EQ(commands[0].command, protocol::make_rezero());
+  EXPECT_DOUBLE_EQ(commands[1].time_s, 30.0);
+  EXPECT_EQ(commands[1].command, protocol::make_set_method(dsp::Method::c));
+}
+
+TEST_F(CommandsFile, ErrorsNameFileAndLine) {
+  auto message_of = [&](const std::string& text) {
+    try {
+      read_commands_file(write(text));
+    } catch (const Error& e) {
+      return std::string{e.what()};
+    }
+    return std::string{"no error"};
+  };
+  EXPECT_NE(message_of("1 rezero\nsoon rezero\n").find(":2:"), std::string::npos);
+  EXPECT_NE(message_of("5 rezero\n4 rezero\n").find("must not decrease"), std::string::npos);
+  EXPECT_NE(message_of("1 jump\n").find(":1: unknown command 'jump'"), std::string::npos);
+  EXPECT_NE(message_of("nan rezero\n").find(":1:"), std::string::npos);
+  EXPECT_THROW(read_commands_file("/nonexistent/commands.txt"), Error);
+}
+
+}  // namespace
+}  // namespace wimu::tools
