@@ -1,0 +1,2 @@
+wimu_gtest(hostsim_scenario_test SOURCES test_scenario.cpp test_truth_csv.cpp
+           LIBS wimu_hostsim LABELS hostsim)
