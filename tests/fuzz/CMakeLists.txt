@@ -3,6 +3,10 @@
 # from its committed seed corpus and writes new inputs to the build tree only.
 set(WIMU_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs in the test command")
 
+# `cmake --build --preset fuzz --target wimu_fuzzers` builds every fuzz target (and only
+# them: the rest of the tree is not built with clang).
+add_custom_target(wimu_fuzzers)
+
 # wimu_fuzzer(<name> SOURCES ... LIBS ... CORPUS <dir>)
 function(wimu_fuzzer name)
   cmake_parse_arguments(ARG "" "CORPUS" "SOURCES;LIBS" ${ARGN})
@@ -10,6 +14,7 @@ function(wimu_fuzzer name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${WIMU_SOURCE_ROOT})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(wimu_fuzzers ${name})
   set(work ${CMAKE_CURRENT_BINARY_DIR}/${name}-corpus)
   file(MAKE_DIRECTORY ${work})
   add_test(NAME fuzz.${name}
