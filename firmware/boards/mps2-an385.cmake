@@ -1,5 +1,44 @@
-# The emulated Cortex-M3 image (QEMU mps2-an385): see bsp/mps2-an385/ and docs/m3-profile.md.
-# The board library and the bring-up image wimu-mps2-smoke.elf come from bsp/mps2-an385.
-if(NOT TARGET wimu_app)
-  message(STATUS "mps2-an385: wimu_app not defined yet; only wimu-mps2-smoke.elf is built")
+# The emulated Cortex-M3 image (QEMU mps2-an385), wimu-mps2-an385.elf: the real application
+# against the recorded-data BMP085 bus over a raw trace linked into the image. See
+# bsp/mps2-an385/, docs/m3-profile.md and tests/integration/mps2_qemu. The board library and the
+# bring-up image wimu-mps2-smoke.elf come from bsp/mps2-an385.
+#
+# WIMU_MPS2_TRACE_CSV: the raw CSV (interfaces.md) compiled into the image. Its path is written
+# beside the image (wimu-mps2-an385.trace) so that the test and tools/m3-profile replay exactly
+# the trace the image carries.
+set(WIMU_MPS2_TRACE_CSV
+    ${WIMU_SOURCE_ROOT}/tests/integration/mps2_qemu/data/static-oss0-70s.raw.csv
+    CACHE FILEPATH "Raw CSV linked into wimu-mps2-an385.elf")
+
+set(wimu_mps2_missing)
+foreach(dep wimu_app wimu_bsp_recorded wimu_protocol)
+  if(NOT TARGET ${dep})
+    list(APPEND wimu_mps2_missing ${dep})
+  endif()
+endforeach()
+if(NOT EXISTS ${WIMU_MPS2_TRACE_CSV})
+  list(APPEND wimu_mps2_missing ${WIMU_MPS2_TRACE_CSV})
+endif()
+
+if(wimu_mps2_missing)
+  message(STATUS "mps2-an385: wimu-mps2-an385.elf not built, missing: ${wimu_mps2_missing}")
+else()
+  include(WimuFirmware)
+  set(trace_cpp ${CMAKE_BINARY_DIR}/generated/mps2_linked_trace.cpp)
+  add_custom_command(OUTPUT ${trace_cpp}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated
+    COMMAND ${Python3_EXECUTABLE} ${WIMU_MPS2_AN385_DIR}/trace/raw_csv_to_cpp.py
+            ${WIMU_MPS2_TRACE_CSV} ${trace_cpp}
+    DEPENDS ${WIMU_MPS2_TRACE_CSV} ${WIMU_MPS2_AN385_DIR}/trace/raw_csv_to_cpp.py
+    COMMENT "mps2-an385: linking the raw trace ${WIMU_MPS2_TRACE_CSV}"
+    VERBATIM)
+  add_executable(wimu-mps2-an385 ${CMAKE_CURRENT_LIST_DIR}/../main_mps2_an385.cpp ${trace_cpp})
+  set_target_properties(wimu-mps2-an385 PROPERTIES OUTPUT_NAME wimu-mps2-an385.elf SUFFIX "")
+  wimu_target_code(wimu-mps2-an385)
+  target_link_libraries(wimu-mps2-an385 PRIVATE
+    -Wl,--whole-archive wimu_bsp_mps2_an385 -Wl,--no-whole-archive
+    wimu_app wimu_protocol wimu_bsp_recorded wimu_mps2_float_reference)
+  wimu_firmware_image(wimu-mps2-an385 LINKER_SCRIPT ${WIMU_MPS2_AN385_LINKER_SCRIPT}
+                      FLASH_BUDGET 4194304 RAM_BUDGET 4194304)
+  file(WRITE ${CMAKE_BINARY_DIR}/wimu-mps2-an385.trace "${WIMU_MPS2_TRACE_CSV}\n")
 endif()

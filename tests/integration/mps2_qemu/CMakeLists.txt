@@ -1,0 +1,20 @@
+# The firmware on an emulated Cortex-M3 (QEMU mps2-an385), label `qemu`. The images live in
+# their own build tree (preset mps2-an385, WIMU_MPS2_BUILD_DIR): each test configures and
+# builds it itself before running, so `ctest -L qemu` needs nothing built beforehand except
+# this tree's `wimu` (built with the host tree). A missing piece (QEMU, toolchain, application,
+# trace, `wimu decode`/`replay`) fails the test; it never skips.
+set(WIMU_MPS2_BUILD_DIR ${WIMU_SOURCE_ROOT}/build/mps2-an385 CACHE PATH
+    "Build tree of preset mps2-an385 used by the qemu tests")
+
+add_test(NAME integration.mps2_qemu.smoke
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_mps2_qemu.py --smoke
+                 --build-dir ${WIMU_MPS2_BUILD_DIR})
+add_test(NAME integration.mps2_qemu.bit_exact
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_mps2_qemu.py
+                 --build-dir ${WIMU_MPS2_BUILD_DIR} --wimu $<TARGET_FILE:wimu>
+                 --methods A,B,C --min-samples 3000)
+# Both configure/build the same tree: never at the same time.
+set_tests_properties(integration.mps2_qemu.smoke integration.mps2_qemu.bit_exact PROPERTIES
+                     LABELS "qemu" RESOURCE_LOCK mps2_an385_build TIMEOUT 1200)
+set_tests_properties(integration.mps2_qemu.bit_exact PROPERTIES
+                     DEPENDS integration.mps2_qemu.smoke)

@@ -1,0 +1,55 @@
+"""Which functions are the roots of which stage of the per-sample path.
+
+A stage's count is inclusive: the root and everything it calls (see qemu_trace.py). Names are
+the demangled symbols of the image; a prefix match on the qualified name up to '(' decides.
+The first six are the fixed-point path the budget is about (docs/m3-profile.md); the float_*
+ones are the reference chain of bsp/mps2-an385/profile; the rest is shown for context.
+"""
+
+FIXED_STAGES = ["compensation", "altitude", "moving_average", "whitening", "bias",
+                "frame_encoding"]
+FLOAT_STAGES = ["compensation", "altitude", "moving_average", "whitening", "bias"]
+
+_ROOTS = [
+    ("compensation", ["wimu::drivers::compensate_temperature", "wimu::drivers::compensate_pressure",
+                      "wimu::drivers::compensate"]),
+    ("altitude", ["wimu::dsp::isa_altitude_q16_m"]),
+    ("moving_average", ["wimu::dsp::MovingAverage::push"]),
+    ("whitening", ["wimu::dsp::WhiteningFilter::push"]),
+    ("bias", ["wimu::dsp::BiasCapture::push"]),
+    ("frame_encoding", ["wimu::fw::TelemetryLink::send_sample"]),
+    # The UART driver below send_sample is transport, not encoding.
+    ("uart", ["wimu::bsp::mps2::CmsdkUartStream::"]),
+    ("float_compensation", ["wimu::bsp::mps2::FloatReferenceChain::compensate"]),
+    ("float_altitude", ["wimu::bsp::mps2::FloatReferenceChain::altitude"]),
+    ("float_moving_average", ["wimu::bsp::mps2::FloatReferenceChain::moving_average"]),
+    ("float_whitening", ["wimu::bsp::mps2::FloatReferenceChain::whiten"]),
+    ("float_bias", ["wimu::bsp::mps2::FloatReferenceChain::remove_bias"]),
+    ("float_chain_glue", ["wimu::bsp::mps2::FloatReferenceChain::push"]),
+    ("sensor_driver", ["wimu::drivers::Bmp085::"]),
+    ("recorded_bus", ["wimu::bsp::recorded::"]),
+    ("pipeline_glue", ["wimu::fw::SamplePipeline::process"]),
+]
+
+# Calls of these count the samples of each chain.
+FIXED_SAMPLE_MARKER = "wimu::fw::SamplePipeline::process"
+FLOAT_SAMPLE_MARKER = "wimu::bsp::mps2::FloatReferenceChain::push"
+
+
+def _qualified(name):
+    return name.split("(", 1)[0]
+
+
+def stage_of_function(name):
+    q = _qualified(name)
+    for stage, prefixes in _ROOTS:
+        for p in prefixes:
+            if p.endswith("::") and q.startswith(p):
+                return stage
+            if q == p:
+                return stage
+    return None
+
+
+def calls_of(accounting, qualified):
+    return sum(n for name, n in accounting.calls.items() if _qualified(name) == qualified)
