@@ -4,7 +4,10 @@
  * link fails if data + bss + no-init would run into it. */
 MEMORY
 {
-  FLASH   (rx)  : ORIGIN = 0x00000000, LENGTH = 512K
+  /* Code stops at sector 14: sectors 14 and 15 (0xE000..0xFFFF) hold the settings
+   * (bsp/lpc1768/board.hpp), sectors 16..29 (32 KiB each) are unused. */
+  FLASH   (rx)  : ORIGIN = 0x00000000, LENGTH = 56K
+  SETTINGS (r)  : ORIGIN = 0x0000E000, LENGTH = 8K
   RAM     (rwx) : ORIGIN = 0x10000000, LENGTH = 32K - 32
   AHBRAM0 (rwx) : ORIGIN = 0x2007C000, LENGTH = 16K
   AHBRAM1 (rwx) : ORIGIN = 0x20080000, LENGTH = 16K

@@ -17,7 +17,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from elf32 import Elf32  # noqa: E402
 
-FLASH_BYTES = 512 * 1024
+FLASH_BYTES = 56 * 1024  # code flash: sectors 0..13; 14..15 hold the settings
 RAM_BYTES = 32 * 1024 - 32  # top 32 bytes belong to IAP
 
 

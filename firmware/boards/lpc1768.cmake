@@ -1,11 +1,47 @@
-# The LPC1768 image: wimu-lpc1768.elf (+ .bin with the vector checksum, .hex, .map).
+# The LPC1768 image: wimu-lpc1768.elf (+ .bin with the vector checksum, .hex, .map), its
+# size and stack reports, and the flash targets.
+#
+# The application library (wimu_app, firmware/*.cmake, included before this file) is linked
+# when it exists and main_lpc1768.cpp then runs it; without it the image is the board
+# bring-up firmware. Either way the application-side main is compiled (wimu-lpc1768-main-app
+# object library), so it cannot rot while wimu_app is being written.
 include(WimuFirmware)
-add_executable(wimu-lpc1768 ${CMAKE_CURRENT_LIST_DIR}/../main_lpc1768.cpp)
+include(WimuFlash)
+
+# Firmware version and build id (the first 8 hex digits of the commit at configure time).
+find_package(Git QUIET)
+set(wimu_build_id "00000000")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=8 HEAD
+                  WORKING_DIRECTORY ${WIMU_SOURCE_ROOT} OUTPUT_VARIABLE wimu_git_hash
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE wimu_git_result)
+  if(wimu_git_result EQUAL 0 AND wimu_git_hash MATCHES "^[0-9a-f]+$")
+    set(wimu_build_id ${wimu_git_hash})
+  endif()
+endif()
+set(wimu_lpc1768_definitions
+    WIMU_BUILD_ID=0x${wimu_build_id}u WIMU_VERSION_MAJOR=${PROJECT_VERSION_MAJOR}
+    WIMU_VERSION_MINOR=${PROJECT_VERSION_MINOR} WIMU_VERSION_PATCH=${PROJECT_VERSION_PATCH})
+
+set(wimu_lpc1768_main ${CMAKE_CURRENT_LIST_DIR}/../main_lpc1768.cpp)
+add_executable(wimu-lpc1768 ${wimu_lpc1768_main})
 set_target_properties(wimu-lpc1768 PROPERTIES OUTPUT_NAME wimu-lpc1768.elf SUFFIX "")
 wimu_target_code(wimu-lpc1768)
+target_compile_definitions(wimu-lpc1768 PRIVATE ${wimu_lpc1768_definitions})
 # The startup objects are only referenced through the vector table, so the whole archive is
 # linked; --gc-sections still drops what nothing reaches.
 target_link_libraries(wimu-lpc1768 PRIVATE -Wl,--whole-archive wimu_bsp_lpc1768
                       -Wl,--no-whole-archive)
+if(TARGET wimu_app)
+  target_compile_definitions(wimu-lpc1768 PRIVATE WIMU_LPC1768_WITH_APP)
+  target_link_libraries(wimu-lpc1768 PRIVATE wimu_app)
+else()
+  add_library(wimu-lpc1768-main-app OBJECT ${wimu_lpc1768_main})
+  wimu_target_code(wimu-lpc1768-main-app)
+  target_compile_definitions(wimu-lpc1768-main-app PRIVATE ${wimu_lpc1768_definitions}
+                             WIMU_LPC1768_WITH_APP)
+  target_link_libraries(wimu-lpc1768-main-app PRIVATE wimu_bsp_lpc1768)
+endif()
 wimu_firmware_image(wimu-lpc1768 LINKER_SCRIPT ${WIMU_LPC1768_LINKER_SCRIPT} LPC17XX
                     FLASH_BUDGET 32768 RAM_BUDGET 8192)
+wimu_flash_targets(wimu-lpc1768)
