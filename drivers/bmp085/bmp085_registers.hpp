@@ -32,6 +32,17 @@ inline constexpr std::uint32_t kTemperatureConversionUs = 4500;
   return 1500u + (3000u << (oss & 3u));
 }
 
+// Result registers -> raw values. UT is UNSIGNED 16 bits (reading it as int16 breaks above
+// about 29.5 C on a typical unit); UP keeps the XLSB bits that oss 1..3 add.
+[[nodiscard]] constexpr std::uint16_t raw_temperature(std::uint8_t msb, std::uint8_t lsb) {
+  return static_cast<std::uint16_t>((static_cast<unsigned>(msb) << 8) | lsb);
+}
+[[nodiscard]] constexpr std::uint32_t raw_pressure(std::uint8_t msb, std::uint8_t lsb,
+                                                   std::uint8_t xlsb, std::uint8_t oss) {
+  const std::uint32_t word = (std::uint32_t{msb} << 16) | (std::uint32_t{lsb} << 8) | xlsb;
+  return word >> (8u - (oss & 3u));
+}
+
 // Start-up time after power-on or soft reset (datasheet table: 10 ms).
 inline constexpr std::uint32_t kStartUpUs = 10000;
 

@@ -62,3 +62,28 @@ if __name__ == "__main__":
     zeros = [ut for ut in range(65536)
              if compensate(DATASHEET, ut, 0, 0)[0] == "temperature_divisor_zero"]
     print("UT with X1+MD == 0 (datasheet cal):", zeros)
+
+    # Known-bug vectors (test_known_bugs.cpp).
+    def b6_of(cal, ut):
+        ac1, ac2, ac3, ac4, ac5, ac6, b1, b2, mb, mc, md = cal
+        x1 = ((ut - ac6) * ac5) >> 15
+        return x1 + c_div(mc * 2 ** 11, x1 + md) - 4000
+    for ut in (23095, 37770):
+        b6 = b6_of(DATASHEET, ut)
+        print("B1*B6*B6 at ut", ut, "=", DATASHEET[6] * b6 * b6, "> 2^31-1:",
+              DATASHEET[6] * b6 * b6 > 2 ** 31 - 1)
+    print("UT as unsigned", [(ut, compensate(DATASHEET, ut, 30000, 0)) for ut in (32767, 32768, 0x9000)])
+    for ut, up, oss in ((27898, 50000, 0), (27898, 400000, 3)):
+        b6 = b6_of(DATASHEET, ut)
+        ac1, ac2 = DATASHEET[0], DATASHEET[1]
+        x3 = ((DATASHEET[7] * ((b6 * b6) >> 12)) >> 11) + ((ac2 * b6) >> 11)
+        b3 = c_div((ac1 * 4 + x3) * 2 ** oss + 2, 4)
+        b7 = ((up - b3) % M32) * (50000 >> oss) % M32
+        print("B7 >= 2^31 branch", ut, up, oss, "B3", b3, "B7", b7, b7 >= 2 ** 31,
+              compensate(DATASHEET, ut, up, oss))
+    small_ac1 = (10,) + DATASHEET[1:]
+    for oss in (1, 3):
+        ut = 37770
+        b6 = b6_of(small_ac1, ut)
+        x3 = ((small_ac1[7] * ((b6 * b6) >> 12)) >> 11) + ((small_ac1[1] * b6) >> 11)
+        print("AC1=10: AC1*4+X3 =", 10 * 4 + x3, "oss", oss, compensate(small_ac1, ut, 200000 >> (3 - oss), oss))
