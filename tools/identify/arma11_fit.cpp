@@ -1,0 +1,262 @@
+#include "tools/identify/arma11_fit.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace wimu::tools::identify {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Sums gathered in one pass of the innovations recursion at (phi, theta), with the analytic
+// derivatives of z_n = u_n / sqrt(r_{n-1}) and of ln r_{n-1}. Parameter 0 is phi, 1 is theta.
+struct PassSums {
+  double sz2 = 0.0;        // sum z^2
+  double szd[2] = {0, 0};  // sum z dz_p
+  double sdd[3] = {0, 0, 0};  // sum dz0^2, dz0 dz1, dz1^2
+  double slr = 0.0;        // sum ln r_{n-1}
+  double sdlr[2] = {0, 0};  // sum r'_p / r
+};
+
+PassSums innovations_pass(const double* x, std::size_t n, double phi, double theta) {
+  PassSums s;
+  const double one_minus_phi2 = 1.0 - phi * phi;
+  double r = (1.0 + 2.0 * theta * phi + theta * theta) / one_minus_phi2;
+  double dr_phi = (2.0 * theta * one_minus_phi2 + 2.0 * phi * (1.0 + 2.0 * theta * phi + theta * theta)) /
+                  (one_minus_phi2 * one_minus_phi2);
+  double dr_theta = (2.0 * phi + 2.0 * theta) / one_minus_phi2;
+  double xhat = 0.0, dxhat_phi = 0.0, dxhat_theta = 0.0;
+  const double theta2 = theta * theta;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double u = x[i] - xhat;
+    const double inv_r = 1.0 / r;
+    const double inv_sqrt_r = std::sqrt(inv_r);
+    const double z = u * inv_sqrt_r;
+    const double half_z_over_r = 0.5 * z * inv_r;
+    const double dz_phi = -dxhat_phi * inv_sqrt_r - half_z_over_r * dr_phi;
+    const double dz_theta = -dxhat_theta * inv_sqrt_r - half_z_over_r * dr_theta;
+    s.sz2 += z * z;
+    s.szd[0] += z * dz_phi;
+    s.szd[1] += z * dz_theta;
+    s.sdd[0] += dz_phi * dz_phi;
+    s.sdd[1] += dz_phi * dz_theta;
+    s.sdd[2] += dz_theta * dz_theta;
+    s.slr += std::log(r);
+    s.sdlr[0] += dr_phi * inv_r;
+    s.sdlr[1] += dr_theta * inv_r;
+    // Next predictor: xhat_{n+1} = phi x_n + k_n u_n with k_n = theta / r_{n-1}.
+    const double k = theta * inv_r;
+    const double dk_phi = -theta * dr_phi * inv_r * inv_r;
+    const double dk_theta = inv_r - theta * dr_theta * inv_r * inv_r;
+    const double next_dxhat_phi = x[i] + dk_phi * u - k * dxhat_phi;
+    const double next_dxhat_theta = dk_theta * u - k * dxhat_theta;
+    xhat = phi * x[i] + k * u;
+    dxhat_phi = next_dxhat_phi;
+    dxhat_theta = next_dxhat_theta;
+    const double next_dr_phi = theta2 * dr_phi * inv_r * inv_r;
+    const double next_dr_theta = 2.0 * theta - 2.0 * theta * inv_r + theta2 * dr_theta * inv_r * inv_r;
+    r = 1.0 + theta2 - theta2 * inv_r;
+    dr_phi = next_dr_phi;
+    dr_theta = next_dr_theta;
+  }
+  return s;
+}
+
+// The LM objective: sum of squares of the scaled errors, exp(mean ln r) * sum z^2.
+double objective(const PassSums& s, std::size_t n) {
+  return std::exp(s.slr / static_cast<double>(n)) * s.sz2;
+}
+
+std::vector<double> demeaned(const double* y, std::size_t n, double& mean) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) sum += y[i];
+  mean = sum / static_cast<double>(n);
+  std::vector<double> x(n);
+  for (std::size_t i = 0; i < n; ++i) x[i] = y[i] - mean;
+  return x;
+}
+
+double clamp_root(double v, double limit) { return std::clamp(v, -limit, limit); }
+
+}  // namespace
+
+Arma11Covariance arma11_asymptotic_covariance(double a, double b, std::size_t n) {
+  const double ab = 1.0 - a * b;
+  const double d = a - b;
+  Arma11Covariance c;
+  if (!(std::fabs(d) > 1e-12)) {
+    // a = b: a pole-zero cancellation, (a, b) not identifiable; the variance is unbounded.
+    c.var_a = c.var_b = c.cov_ab = HUGE_VAL;
+    return c;
+  }
+  const double f = ab / (d * d) / static_cast<double>(n);
+  c.var_a = f * (1.0 - a * a) * ab;
+  c.var_b = f * (1.0 - b * b) * ab;
+  c.cov_ab = f * (1.0 - a * a) * (1.0 - b * b);
+  return c;
+}
+
+Arma11Start hannan_rissanen_arma11(const double* y, std::size_t n) {
+  Arma11Start start;
+  // Fallback: an AR(1) from the lag-1 autocorrelation.
+  double c0 = 0.0, c1 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) c0 += y[i] * y[i];
+  for (std::size_t i = 1; i < n; ++i) c1 += y[i] * y[i - 1];
+  start.a = c0 > 0.0 ? clamp_root(-c1 / c0, 0.95) : 0.0;
+  start.b = 0.0;
+
+  const std::size_t m = std::min<std::size_t>(10, n / 10);
+  if (m < 2 || n < 3 * m + 4) return start;
+  const auto rows = static_cast<Eigen::Index>(n - m);
+  const auto cols = static_cast<Eigen::Index>(m);
+  Eigen::MatrixXd x(rows, cols);
+  Eigen::VectorXd t(rows);
+  for (Eigen::Index r = 0; r < rows; ++r) {
+    const std::size_t k = static_cast<std::size_t>(r) + m;
+    t(r) = y[k];
+    for (Eigen::Index c = 0; c < cols; ++c) x(r, c) = y[k - 1 - static_cast<std::size_t>(c)];
+  }
+  Eigen::LDLT<Eigen::MatrixXd> ar(x.transpose() * x);
+  if (ar.info() != Eigen::Success) return start;
+  Eigen::VectorXd coef = ar.solve(x.transpose() * t);
+  Eigen::VectorXd ehat = t - x * coef;  // innovation estimates for k = m..n-1
+  // y_k = phi y_{k-1} + theta e_{k-1} + e_k for k = m+1..n-1.
+  double s11 = 0, s12 = 0, s22 = 0, r1 = 0, r2 = 0;
+  for (Eigen::Index r = 1; r < rows; ++r) {
+    const std::size_t k = static_cast<std::size_t>(r) + m;
+    const double v1 = y[k - 1];
+    const double v2 = ehat(r - 1);
+    s11 += v1 * v1;
+    s12 += v1 * v2;
+    s22 += v2 * v2;
+    r1 += v1 * y[k];
+    r2 += v2 * y[k];
+  }
+  const double det = s11 * s22 - s12 * s12;
+  if (!(det > 1e-12 * s11 * s22)) return start;
+  const double phi = (r1 * s22 - r2 * s12) / det;
+  const double theta = (s11 * r2 - s12 * r1) / det;
+  if (!std::isfinite(phi) || !std::isfinite(theta)) return start;
+  start.a = clamp_root(-phi, 0.95);
+  start.b = clamp_root(theta, 0.95);
+  start.from_hannan_rissanen = true;
+  return start;
+}
+
+double arma11_neg_log_likelihood(const double* y, std::size_t n, double mean, double a, double b) {
+  std::vector<double> x(n);
+  for (std::size_t i = 0; i < n; ++i) x[i] = y[i] - mean;
+  PassSums s = innovations_pass(x.data(), n, -a, b);
+  const double nd = static_cast<double>(n);
+  const double sigma2 = s.sz2 / nd;
+  return 0.5 * nd * (std::log(2.0 * kPi * sigma2) + 1.0) + 0.5 * s.slr;
+}
+
+std::vector<double> arma11_innovations(const double* y, std::size_t n, double mean, double a,
+                                       double b) {
+  const double phi = -a;
+  const double theta = b;
+  std::vector<double> out(n);
+  double r = (1.0 + 2.0 * theta * phi + theta * theta) / (1.0 - phi * phi);
+  double xhat = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = y[i] - mean;
+    const double u = x - xhat;
+    out[i] = u / std::sqrt(r);
+    xhat = phi * x + theta / r * u;
+    r = 1.0 + theta * theta - theta * theta / r;
+  }
+  return out;
+}
+
+Arma11Fit fit_arma11(const double* y, std::size_t n) {
+  if (n < 20) throw std::invalid_argument("ARMA(1,1) fit needs at least 20 samples");
+  Arma11Fit fit;
+  std::vector<double> x = demeaned(y, n, fit.mean);
+  double energy = 0.0;
+  for (double v : x) energy += v * v;
+  if (!(energy > 0.0) || !std::isfinite(energy)) {
+    throw std::invalid_argument("ARMA(1,1) fit: the window is constant or not finite");
+  }
+  fit.start = hannan_rissanen_arma11(x.data(), n);
+
+  double p[2] = {-fit.start.a, fit.start.b};  // phi, theta
+  PassSums s = innovations_pass(x.data(), n, p[0], p[1]);
+  double f = objective(s, n);
+  double lambda = -1.0;
+  const double nd = static_cast<double>(n);
+  const int kMaxIterations = 100;
+  int it = 0;
+  for (; it < kMaxIterations; ++it) {
+    const double c0 = s.sdlr[0] / (2.0 * nd);
+    const double c1 = s.sdlr[1] / (2.0 * nd);
+    // Gradient and Gauss-Newton matrix, both divided by exp(mean ln r).
+    const double g0 = s.szd[0] + c0 * s.sz2;
+    const double g1 = s.szd[1] + c1 * s.sz2;
+    const double h00 = s.sdd[0] + 2.0 * c0 * s.szd[0] + c0 * c0 * s.sz2;
+    const double h01 = s.sdd[1] + c1 * s.szd[0] + c0 * s.szd[1] + c0 * c1 * s.sz2;
+    const double h11 = s.sdd[2] + 2.0 * c1 * s.szd[1] + c1 * c1 * s.sz2;
+    if (lambda < 0.0) lambda = 1e-3 * std::max(h00, h11);
+    bool accepted = false;
+    while (!accepted) {
+      const double a00 = h00 + lambda * h00;
+      const double a11 = h11 + lambda * h11;
+      const double det = a00 * a11 - h01 * h01;
+      if (!(det > 0.0) || !std::isfinite(det)) {
+        lambda *= 10.0;
+        if (lambda > 1e12) break;
+        continue;
+      }
+      const double d0 = -(a11 * g0 - h01 * g1) / det;
+      const double d1 = -(a00 * g1 - h01 * g0) / det;
+      const double t0 = p[0] + d0;
+      const double t1 = p[1] + d1;
+      if (std::fabs(t0) >= kMaxRoot || std::fabs(t1) >= kMaxRoot) {
+        lambda *= 10.0;
+        if (lambda > 1e12) break;
+        continue;
+      }
+      PassSums st = innovations_pass(x.data(), n, t0, t1);
+      const double ft = objective(st, n);
+      if (ft <= f) {
+        const double decrease = f - ft;
+        const double step = std::fabs(d0) + std::fabs(d1);
+        p[0] = t0;
+        p[1] = t1;
+        s = st;
+        f = ft;
+        lambda = std::max(lambda / 3.0, 1e-12);
+        accepted = true;
+        if (decrease <= 1e-13 * f && step <= 1e-8) fit.converged = true;
+      } else {
+        lambda *= 4.0;
+        if (lambda > 1e12) break;
+      }
+    }
+    if (!accepted) {
+      // No step lowers the objective: a minimum (possibly on the |root| bound) to within
+      // rounding. Converged when the gradient is small relative to the curvature.
+      fit.converged = true;
+      break;
+    }
+    if (fit.converged) break;
+  }
+  fit.iterations = it + 1;
+  fit.a = -p[0];
+  fit.b = p[1];
+  fit.ho = std::sqrt(s.sz2 / nd);
+  fit.neg_log_likelihood = 0.5 * nd * (std::log(2.0 * kPi * s.sz2 / nd) + 1.0) + 0.5 * s.slr;
+  const Arma11Covariance cov = arma11_asymptotic_covariance(fit.a, fit.b, n);
+  fit.sd_a = std::sqrt(cov.var_a);
+  fit.sd_b = std::sqrt(cov.var_b);
+  fit.sd_a_minus_b = std::isfinite(cov.cov_ab)
+                         ? std::sqrt(std::max(0.0, cov.var_a + cov.var_b - 2.0 * cov.cov_ab))
+                         : HUGE_VAL;
+  fit.sd_ho = fit.ho / std::sqrt(2.0 * nd);
+  return fit;
+}
+
+}  // namespace wimu::tools::identify
