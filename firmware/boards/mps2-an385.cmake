@@ -42,3 +42,30 @@ else()
                       FLASH_BUDGET 4194304 RAM_BUDGET 4194304)
   file(WRITE ${CMAKE_BINARY_DIR}/wimu-mps2-an385.trace "${WIMU_MPS2_TRACE_CSV}\n")
 endif()
+
+# Stage bench wimu-mps2-bench.elf (bsp/mps2-an385/profile/stage_bench_main.cpp): the per-sample
+# library path on a synthetic linked trace, for `tools/m3-profile --bench`. Needs only the
+# driver, DSP and protocol libraries.
+if(TARGET wimu_protocol AND TARGET wimu_drivers AND TARGET wimu_dsp)
+  include(WimuFirmware)
+  set(bench_csv ${CMAKE_BINARY_DIR}/generated/mps2_bench_trace.raw.csv)
+  set(bench_cpp ${CMAKE_BINARY_DIR}/generated/mps2_bench_trace.cpp)
+  add_custom_command(OUTPUT ${bench_csv} ${bench_cpp}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/generated
+    COMMAND ${Python3_EXECUTABLE} ${WIMU_MPS2_AN385_DIR}/trace/synthetic_raw_csv.py
+            ${bench_csv} 3500
+    COMMAND ${Python3_EXECUTABLE} ${WIMU_MPS2_AN385_DIR}/trace/raw_csv_to_cpp.py
+            ${bench_csv} ${bench_cpp}
+    DEPENDS ${WIMU_MPS2_AN385_DIR}/trace/synthetic_raw_csv.py
+            ${WIMU_MPS2_AN385_DIR}/trace/raw_csv_to_cpp.py
+    COMMENT "mps2-an385: synthetic bench trace"
+    VERBATIM)
+  add_executable(wimu-mps2-bench ${WIMU_MPS2_AN385_DIR}/profile/stage_bench_main.cpp ${bench_cpp})
+  set_target_properties(wimu-mps2-bench PROPERTIES OUTPUT_NAME wimu-mps2-bench.elf SUFFIX "")
+  wimu_target_code(wimu-mps2-bench)
+  target_link_libraries(wimu-mps2-bench PRIVATE
+    -Wl,--whole-archive wimu_bsp_mps2_an385 -Wl,--no-whole-archive
+    wimu_protocol wimu_drivers wimu_dsp wimu_mps2_float_reference)
+  wimu_firmware_image(wimu-mps2-bench LINKER_SCRIPT ${WIMU_MPS2_AN385_LINKER_SCRIPT}
+                      FLASH_BUDGET 4194304 RAM_BUDGET 4194304)
+endif()

@@ -10,8 +10,8 @@ Attribution to stages is inclusive, through a shadow call stack: a TB ending in 
 frame (callee entry, return address = the instruction after the call); a TB starting at the
 return address of a frame on the stack pops back to it. A frame's category is the stage of its
 callee when the callee is a stage root, else its caller's, so a stage includes the library
-helpers it calls (__aeabi_*, powf, memcpy). Tail calls (B to another function) stay in the
-caller's frame. Interrupts are not modelled: the profiled image enables none.
+helpers it calls (__aeabi_*, powf, memcpy). A tail call (B to the entry of another function)
+that reaches a stage root hands the frame to that stage. Interrupts are not modelled: the profiled image enables none.
 
 Exclusive counts per function (by the address of each instruction) are kept as well.
 """
@@ -24,13 +24,14 @@ _CALL = re.compile(r"^blx?(eq|ne|cs|hs|cc|lo|mi|pl|vs|vc|hi|ls|ge|lt|gt|le|al)?(
 
 
 class TraceBlock:
-    __slots__ = ("pc", "count", "call_return", "per_function")
+    __slots__ = ("pc", "count", "call_return", "per_function", "last_function")
 
     def __init__(self, pc, insns, symbols):
         self.pc = pc
         self.count = len(insns)
         last_addr, last_size, last_mnemonic = insns[-1]
         self.call_return = last_addr + last_size if _CALL.match(last_mnemonic) else None
+        self.last_function = symbols.function_at(last_addr)
         per = Counter()
         for addr, _, _ in insns:
             per[symbols.function_at(addr)] += 1
@@ -53,6 +54,7 @@ class Accounting:
         # frames: (return_address, category)
         self._stack = [(None, "outside")]
         self._pending_call = None
+        self._last_function = None
 
     def _stage(self, name):
         if name not in self._stage_cache:
@@ -97,15 +99,27 @@ class Accounting:
             stack.append((return_address, stage if stage is not None else caller_category))
         else:
             # A return lands on the instruction after a call still on the stack.
+            popped = False
             for depth in range(len(stack) - 1, 0, -1):
                 if stack[depth][0] == pc:
                     del stack[depth:]
+                    popped = True
                     break
+            # A tail call (B to another function's entry) hands the caller's frame, and its
+            # return address, to the callee: a stage root reached that way takes the frame over.
+            if not popped and len(stack) > 1:
+                callee = self.symbols.entry_name(pc)
+                if callee is not None and callee != self._last_function:
+                    stage = self._stage(callee)
+                    if stage is not None:
+                        self.calls[callee] += 1
+                        stack[-1] = (stack[-1][0], stage)
         category = stack[-1][1]
         self.blocks_executed += 1
         self.instructions += block.count
         self.stage_instructions[category] += block.count
         for name, count in block.per_function:
             self.function_instructions[name] += count
+        self._last_function = block.last_function
         if block.call_return is not None:
             self._pending_call = (block.call_return, category)

@@ -8,6 +8,7 @@ import time
 
 APP_IMAGE = "wimu-mps2-an385.elf"
 SMOKE_IMAGE = "wimu-mps2-smoke.elf"
+BENCH_IMAGE = "wimu-mps2-bench.elf"
 # Written by firmware/boards/mps2-an385.cmake beside the image: the raw CSV linked into it.
 TRACE_NOTE = "wimu-mps2-an385.trace"
 

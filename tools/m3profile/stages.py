@@ -17,7 +17,8 @@ _ROOTS = [
     ("moving_average", ["wimu::dsp::MovingAverage::push"]),
     ("whitening", ["wimu::dsp::WhiteningFilter::push"]),
     ("bias", ["wimu::dsp::BiasCapture::push"]),
-    ("frame_encoding", ["wimu::fw::TelemetryLink::send_sample"]),
+    ("frame_encoding", ["wimu::fw::TelemetryLink::send_sample",
+                        "wimu::fw::protocol::encode_sample_frame"]),
     # The UART driver below send_sample is transport, not encoding.
     ("uart", ["wimu::bsp::mps2::CmsdkUartStream::"]),
     ("float_compensation", ["wimu::bsp::mps2::FloatReferenceChain::compensate"]),
@@ -29,10 +30,13 @@ _ROOTS = [
     ("sensor_driver", ["wimu::drivers::Bmp085::"]),
     ("recorded_bus", ["wimu::bsp::recorded::"]),
     ("pipeline_glue", ["wimu::fw::SamplePipeline::process"]),
+    ("bench_glue", ["wimu_bench_sample"]),
+    ("method_chain_glue", ["wimu::dsp::MethodChain::push"]),
 ]
 
 # Calls of these count the samples of each chain.
 FIXED_SAMPLE_MARKER = "wimu::fw::SamplePipeline::process"
+BENCH_SAMPLE_MARKER = "wimu_bench_sample"
 FLOAT_SAMPLE_MARKER = "wimu::bsp::mps2::FloatReferenceChain::push"
 
 
