@@ -32,10 +32,15 @@ def run(cmd, **kwargs):
 def configure_and_build(root, preset, build_dir, targets, jobs):
     """Configures `build_dir` from `preset` when it has no cache yet, then builds `targets`."""
     if not os.path.exists(os.path.join(build_dir, "CMakeCache.txt")):
-        run(["cmake", "--preset", preset, "-B", build_dir], cwd=root, stdout=sys.stderr)
+        cmd = ["cmake", "--preset", preset, "-B", build_dir]
     else:
         # Re-run the configure step so that new folders (a library that just landed) are seen.
-        run(["cmake", build_dir], cwd=root, stdout=sys.stderr)
+        cmd = ["cmake", build_dir]
+    result = run(cmd, cwd=root, capture_output=True, text=True)
+    # The board file says which parts are missing when it cannot define an image.
+    for line in result.stdout.splitlines():
+        if "mps2-an385:" in line:
+            print(line.lstrip("- "), flush=True)
     run(["cmake", "--build", build_dir, "-j", str(jobs), "--target"] + list(targets), cwd=root,
         stdout=sys.stderr)
 
