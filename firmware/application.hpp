@@ -14,9 +14,18 @@
 // called earlier (an interrupt woke the CPU); it then just does what is due.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
+#include "drivers/bmp085/bmp085_acquisition.hpp"
+#include "firmware/app/sample_pipeline.hpp"
+#include "firmware/app/telemetry_link.hpp"
 #include "firmware/board_services.hpp"
+#include "firmware/protocol/command.hpp"
+#include "firmware/protocol/event_message.hpp"
+#include "firmware/protocol/frame_decoder.hpp"
+#include "firmware/settings/settings.hpp"
+#include "firmware/settings/settings_store.hpp"
 
 namespace wimu::fw {
 
@@ -35,10 +44,48 @@ class Application {
   // so a unit that stops producing samples is reset.
   bool take_watchdog_permission();
 
+  // For tests and hostsim: what the unit is doing.
+  [[nodiscard]] const settings::Settings& settings() const { return settings_; }
+  [[nodiscard]] const protocol::EventCounters& counters() const { return counters_; }
+  [[nodiscard]] std::uint32_t samples_produced() const { return samples_produced_; }
+  [[nodiscard]] const drivers::Bmp085& sensor() const { return sensor_; }
+
  private:
-  // The members (driver, method chain, protocol state, settings) are the lead's to lay out;
-  // boards and hostsim use only the public interface above.
+  void on_tick(std::uint32_t now_us);
+  void on_sample(const drivers::Bmp085Sample& sample);
+  void emit_sample(const SampleRecord& record);
+  void emit_info();
+  void emit_event(protocol::EventCode code, std::uint32_t detail);
+  void track_sensor_health(std::uint16_t health, std::uint32_t up);
+  void receive_commands();
+  void handle_command(const protocol::Frame& frame);
+  protocol::ReplyStatus apply_settings(const settings::Settings& candidate);
+  void refresh_counters();
+  [[nodiscard]] drivers::Bmp085Config sensor_config(const settings::Settings& s) const;
+  [[nodiscard]] PipelineConfig pipeline_config(const settings::Settings& s) const;
+
   BoardServices services_;
+  drivers::Bmp085 sensor_;
+  SamplePipeline pipeline_{};
+  TelemetryLink link_;
+  protocol::FrameDecoder decoder_{protocol::kHostToUnitTypes};
+  settings::SettingsStore store_;
+  settings::Settings settings_{};
+  settings::SettingsSource settings_source_ = settings::SettingsSource::defaults;
+  protocol::EventCounters counters_{};
+
+  std::uint32_t next_tick_us_ = 0;
+  std::uint32_t tick_index_ = 0;         // index of the next tick
+  std::uint32_t acquiring_index_ = 0;    // sample index of the conversion in flight
+  std::uint32_t samples_produced_ = 0;
+  std::uint32_t next_probe_tick_ = 0;    // tick at which a failed probe is retried
+  std::uint16_t persistent_flags_ = 0;   // kSettingsDefault, kFaultRecovered
+  bool sensor_fault_reported_ = false;
+  bool stuck_reported_ = false;
+  bool probe_failure_reported_ = false;
+  bool calibration_loaded_ = false;     // the pipeline has the sensor's calibration
+  bool watchdog_permission_ = false;
+  bool started_ = false;
 };
 
 }  // namespace wimu::fw

@@ -1,0 +1,58 @@
+#include "firmware/app/telemetry_link.hpp"
+
+#include "firmware/protocol/sample_message.hpp"
+
+namespace wimu::fw {
+
+protocol::SampleMessage to_message(const SampleRecord& record) {
+  protocol::SampleMessage m;
+  m.sample_index = record.sample_index;
+  m.ut = record.ut;
+  m.up = record.up;
+  m.oss = record.oss;
+  m.method = record.method;
+  m.temperature_dc = protocol::saturate_temperature_dc(record.temperature_dc);
+  m.pressure_pa = protocol::saturate_pressure_pa(record.pressure_pa);
+  m.altitude_q16_m = record.altitude_q16_m;
+  m.relative_q16_m = record.relative_q16_m;
+  m.flags = record.flags;
+  return m;
+}
+
+bool TelemetryLink::write_frame(std::size_t length) {
+  // A dropped frame still uses up its sequence number: the receiver sees the gap and counts
+  // the loss, exactly as for a frame lost on the air.
+  ++sequence_;
+  if (length == 0 || stream_.write_space() < length) {
+    ++frames_dropped_;
+    dropped_since_sample_ = true;
+    return false;
+  }
+  stream_.write(buffer_, length);
+  return true;
+}
+
+bool TelemetryLink::send_sample(const SampleRecord& record) {
+  return write_frame(
+      protocol::encode_sample_frame(sequence_, to_message(record), buffer_, sizeof buffer_));
+}
+
+bool TelemetryLink::send_info(const protocol::InfoMessage& message) {
+  return write_frame(protocol::encode_info_frame(sequence_, message, buffer_, sizeof buffer_));
+}
+
+bool TelemetryLink::send_event(const protocol::EventMessage& message) {
+  return write_frame(protocol::encode_event_frame(sequence_, message, buffer_, sizeof buffer_));
+}
+
+bool TelemetryLink::send_reply(const protocol::ReplyMessage& message) {
+  return write_frame(protocol::encode_reply_frame(sequence_, message, buffer_, sizeof buffer_));
+}
+
+bool TelemetryLink::take_dropped_flag() {
+  const bool dropped = dropped_since_sample_;
+  dropped_since_sample_ = false;
+  return dropped;
+}
+
+}  // namespace wimu::fw

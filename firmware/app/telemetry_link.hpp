@@ -1,0 +1,47 @@
+// The unit's side of the link: numbers the frames it sends and never waits. A frame that does
+// not fit the transmit buffer is dropped whole (a partial frame would cost the next one too)
+// and counted; the next sample then carries kFramesDropped.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "bsp/byte_stream.hpp"
+#include "firmware/app/sample_record.hpp"
+#include "firmware/protocol/event_message.hpp"
+#include "firmware/protocol/frame.hpp"
+#include "firmware/protocol/info_message.hpp"
+#include "firmware/protocol/reply_message.hpp"
+#include "firmware/protocol/sample_message.hpp"
+
+namespace wimu::fw {
+
+class TelemetryLink {
+ public:
+  explicit TelemetryLink(bsp::ByteStream& stream) : stream_(stream) {}
+
+  bool send_sample(const SampleRecord& record);
+  bool send_info(const protocol::InfoMessage& message);
+  bool send_event(const protocol::EventMessage& message);
+  bool send_reply(const protocol::ReplyMessage& message);
+
+  [[nodiscard]] std::uint32_t frames_dropped() const { return frames_dropped_; }
+  // True once after frames were dropped (for the next sample's flags).
+  bool take_dropped_flag();
+  [[nodiscard]] bsp::ByteStream& stream() { return stream_; }
+
+ private:
+  bool write_frame(std::size_t length);
+
+  bsp::ByteStream& stream_;
+  std::uint8_t buffer_[protocol::kMaxWireFrameBytes] = {};
+  std::uint16_t sequence_ = 0;
+  std::uint32_t frames_dropped_ = 0;
+  bool dropped_since_sample_ = false;
+};
+
+// The sample frame's message for a record (the wire clamps temperature and pressure of flagged
+// samples; see firmware/protocol/sample_message.hpp).
+[[nodiscard]] protocol::SampleMessage to_message(const SampleRecord& record);
+
+}  // namespace wimu::fw

@@ -1,0 +1,350 @@
+#include "firmware/application.hpp"
+
+#include "firmware/protocol/info_message.hpp"
+#include "firmware/protocol/reply_message.hpp"
+#include "firmware/sample_flags.hpp"
+#include "firmware/settings/settings_validation.hpp"
+
+namespace wimu::fw {
+
+namespace {
+
+constexpr std::uint32_t kTicksPerSecond = settings::kSampleRateHz;
+// Receive at most this many bytes per run(): a flood of host bytes cannot starve the sample
+// path (the rest waits in the board's receive buffer for the next event).
+constexpr std::size_t kMaxReceiveBytesPerRun = 64;
+
+std::uint16_t driver_bits(std::uint16_t health) { return static_cast<std::uint16_t>(health & 0x03FFu); }
+
+}  // namespace
+
+Application::Application(const BoardServices& services)
+    : services_(services),
+      sensor_(services.i2c),
+      link_(services.link),
+      store_(services.settings_store) {}
+
+drivers::Bmp085Config Application::sensor_config(const settings::Settings& s) const {
+  drivers::Bmp085Config config;
+  config.oss = s.oss;
+  config.temperature_every_n = s.temperature_period_samples;
+  config.sample_period_us = settings::kSamplePeriodUs;
+  config.conversion_margin_us = settings::kConversionMarginUs;
+  return config;
+}
+
+PipelineConfig Application::pipeline_config(const settings::Settings& s) const {
+  PipelineConfig config;
+  config.p0_pa = s.p0_pa;
+  config.chain.method = s.method;
+  config.chain.ma_length = s.ma_length;
+  config.chain.whitening = s.whitening;
+  return config;
+}
+
+void Application::start(std::uint32_t now_us) {
+  const settings::LoadResult loaded = store_.load();
+  settings_ = loaded.settings;
+  settings_source_ = loaded.source;
+  counters_.settings_errors += loaded.bad_slots;
+  // A store that could not give valid settings still yields a working unit: the defaults.
+  if (settings::check_settings(settings_) != settings::SettingStatus::ok ||
+      sensor_.configure(sensor_config(settings_)) != drivers::Bmp085ConfigStatus::ok ||
+      !pipeline_.configure(pipeline_config(settings_))) {
+    settings_ = settings::Settings{};
+    settings_source_ = settings::SettingsSource::defaults;
+    sensor_.configure(sensor_config(settings_));
+    pipeline_.configure(pipeline_config(settings_));
+  }
+  if (settings_source_ == settings::SettingsSource::defaults && loaded.bad_slots > 0) {
+    persistent_flags_ |= sample_flags::kSettingsDefault;
+  }
+  if (services_.reset.cause == ResetCause::fault ||
+      services_.reset.cause == ResetCause::watchdog) {
+    persistent_flags_ |= sample_flags::kFaultRecovered;
+  }
+
+  next_tick_us_ = now_us;
+  tick_index_ = 0;
+  started_ = true;
+  emit_info();
+  if (services_.reset.cause == ResetCause::fault) {
+    emit_event(protocol::EventCode::fault_reset, services_.reset.fault_pc);
+  } else if (services_.reset.cause == ResetCause::watchdog) {
+    emit_event(protocol::EventCode::watchdog_reset, 0);
+  }
+  if ((persistent_flags_ & sample_flags::kSettingsDefault) != 0) {
+    emit_event(protocol::EventCode::settings_defaults, 0);
+  }
+  sensor_.begin(now_us);
+}
+
+std::uint32_t Application::run(std::uint32_t now_us) {
+  if (!started_) {
+    start(now_us);
+  }
+  receive_commands();
+  sensor_.poll(now_us);
+  if (sensor_.sample_available()) {
+    on_sample(sensor_.take_sample());
+  }
+  // Ticks are absolute (start + k * period), so a late run() never shifts the grid. A run()
+  // that comes more than a period late handles each missed tick in turn.
+  while (bsp::time_reached(now_us, next_tick_us_)) {
+    on_tick(now_us);
+    next_tick_us_ += settings::kSamplePeriodUs;
+    sensor_.poll(now_us);
+    if (sensor_.sample_available()) {
+      on_sample(sensor_.take_sample());
+    }
+  }
+  std::uint32_t wake_us = next_tick_us_;
+  if (sensor_.busy() && bsp::time_diff_us(sensor_.next_event_us(), wake_us) < 0) {
+    wake_us = sensor_.next_event_us();
+  }
+  return wake_us;
+}
+
+bool Application::take_watchdog_permission() {
+  const bool permitted = watchdog_permission_;
+  watchdog_permission_ = false;
+  return permitted;
+}
+
+void Application::on_tick(std::uint32_t now_us) {
+  const std::uint32_t index = tick_index_++;
+  if (index % kTicksPerSecond == 0 && index != 0) {
+    emit_info();
+    refresh_counters();
+    emit_event(protocol::EventCode::status, 0);
+  }
+
+  if (sensor_.calibrated()) {
+    acquiring_index_ = index;
+    sensor_.start_sample(now_us);
+    return;
+  }
+
+  // No usable sensor: the unit keeps its 50 Hz stream, every sample flagged, and retries the
+  // probe once a second.
+  const bool probing = sensor_.state() == drivers::Bmp085State::probing ||
+                       sensor_.state() == drivers::Bmp085State::calibrating;
+  if (!probing) {
+    if (!probe_failure_reported_) {
+      probe_failure_reported_ = true;
+      ++counters_.probe_failures;
+      const std::uint16_t init = sensor_.init_health();
+      if ((init & drivers::bmp085_health::kCalibrationInvalid) != 0) {
+        emit_event(protocol::EventCode::calibration_invalid, init);
+      } else {
+        emit_event(protocol::EventCode::sensor_probe_failed, init);
+      }
+    }
+    if (index >= next_probe_tick_) {
+      next_probe_tick_ = index + kTicksPerSecond;
+      calibration_loaded_ = false;
+      sensor_.begin(now_us);
+    }
+  }
+  SampleRecord record;
+  record.sample_index = index;
+  record.oss = settings_.oss;
+  record.method = settings_.method;
+  record.flags = static_cast<std::uint16_t>(
+      sample_flags::kSensorNotReady | sample_flags::kNoData | sample_flags::kRelativeNotValid |
+      driver_bits(sensor_.init_health()));
+  emit_sample(record);
+}
+
+void Application::on_sample(const drivers::Bmp085Sample& sample) {
+  if (!calibration_loaded_) {
+    // First sample since a (re)probe: the pipeline takes the calibration just read, and an
+    // info frame publishes it (a host needs it to recompute the samples).
+    pipeline_.set_calibration(sensor_.calibration());
+    calibration_loaded_ = true;
+    if (probe_failure_reported_) {
+      probe_failure_reported_ = false;
+      emit_event(protocol::EventCode::sensor_recovered, 0);
+    }
+    emit_info();
+  }
+  RawSample raw;
+  raw.ut = sample.ut;
+  raw.up = sample.up;
+  raw.oss = sample.oss;
+  // The pipeline recomputes compensation, range and altitude from the raw values (as a replay
+  // will): only the bus-level health is taken from the driver.
+  raw.health = static_cast<std::uint16_t>(
+      sample.health & ~(drivers::bmp085_health::kOutOfRange |
+                        drivers::bmp085_health::kCompensationError));
+  SampleRecord record = pipeline_.process(acquiring_index_, raw);
+  if (sample.temperature_fresh) {
+    record.flags |= sample_flags::kTemperatureFresh;
+  }
+  track_sensor_health(record.flags, sample.up);
+  emit_sample(record);
+}
+
+void Application::emit_sample(const SampleRecord& record) {
+  SampleRecord out = record;
+  out.flags |= persistent_flags_;
+  if (link_.take_dropped_flag()) {
+    out.flags |= sample_flags::kFramesDropped;
+  }
+  link_.send_sample(out);
+  ++samples_produced_;
+  watchdog_permission_ = true;
+}
+
+void Application::track_sensor_health(std::uint16_t flags, std::uint32_t up) {
+  using namespace drivers::bmp085_health;
+  const bool faulty = (flags & (kBusError | kNotReady | kOverrun)) != 0;
+  if (faulty && !sensor_fault_reported_) {
+    sensor_fault_reported_ = true;
+    emit_event((flags & kOverrun) != 0 ? protocol::EventCode::overrun
+                                       : protocol::EventCode::bus_error,
+               flags);
+  } else if (!faulty && sensor_fault_reported_) {
+    sensor_fault_reported_ = false;
+    emit_event(protocol::EventCode::sensor_recovered, 0);
+  }
+  const bool stuck = (flags & kStuck) != 0;
+  if (stuck && !stuck_reported_) {
+    stuck_reported_ = true;
+    emit_event(protocol::EventCode::sensor_stuck, up);
+  } else if (!stuck) {
+    stuck_reported_ = false;
+  }
+  if ((flags & sample_flags::kOutOfRange) != 0) {
+    ++counters_.out_of_range;
+  }
+}
+
+void Application::refresh_counters() {
+  const drivers::Bmp085Counters& c = sensor_.counters();
+  counters_.bus_errors = c.bus_errors;
+  counters_.retries = c.retries;
+  counters_.late_reads = c.late_reads;
+  counters_.stuck_events = c.stuck_events;
+  counters_.calibration_failures = c.calibration_failures;
+  counters_.overruns = c.overruns;
+  counters_.frames_dropped = link_.frames_dropped();
+  counters_.decoder_errors = decoder_.stats().frames_rejected();
+}
+
+void Application::emit_info() {
+  protocol::InfoMessage info;
+  info.sample_index = tick_index_;
+  info.build = services_.build;
+  info.reset = services_.reset;
+  if (sensor_.calibrated()) {
+    drivers::calibration_to_words(sensor_.calibration(), info.calibration_words);
+    info.calibration_valid = true;
+  }
+  info.settings = settings_;
+  info.sample_rate_hz = settings::kSampleRateHz;
+  info.settings_source = settings_source_;
+  link_.send_info(info);
+}
+
+void Application::emit_event(protocol::EventCode code, std::uint32_t detail) {
+  refresh_counters();
+  protocol::EventMessage event;
+  event.sample_index = tick_index_;
+  event.code = code;
+  event.detail = detail;
+  event.counters = counters_;
+  link_.send_event(event);
+}
+
+void Application::receive_commands() {
+  std::uint8_t bytes[kMaxReceiveBytesPerRun];
+  const std::size_t count = services_.link.read(bytes, sizeof bytes);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (decoder_.push(bytes[i]) == protocol::DecodeResult::frame) {
+      handle_command(decoder_.frame());
+    }
+  }
+}
+
+protocol::ReplyStatus Application::apply_settings(const settings::Settings& candidate) {
+  if (settings::check_settings(candidate) != settings::SettingStatus::ok) {
+    return protocol::ReplyStatus::out_of_range;
+  }
+  const bool sensor_changed = candidate.oss != settings_.oss ||
+                              candidate.temperature_period_samples !=
+                                  settings_.temperature_period_samples;
+  const bool pipeline_changed = candidate.method != settings_.method ||
+                                candidate.ma_length != settings_.ma_length ||
+                                !(candidate.whitening.b0_q29 == settings_.whitening.b0_q29 &&
+                                  candidate.whitening.b1_q29 == settings_.whitening.b1_q29 &&
+                                  candidate.whitening.a1_q29 == settings_.whitening.a1_q29) ||
+                                candidate.p0_pa != settings_.p0_pa;
+  if (sensor_changed &&
+      drivers::check_config(sensor_config(candidate)) != drivers::Bmp085ConfigStatus::ok) {
+    return protocol::ReplyStatus::not_applied;
+  }
+  if (pipeline_changed) {
+    SamplePipeline probe;
+    if (!probe.configure(pipeline_config(candidate))) {
+      return protocol::ReplyStatus::not_applied;
+    }
+  }
+  // Both checks passed: now apply, so a refused change leaves everything as it was.
+  if (sensor_changed) {
+    sensor_.configure(sensor_config(candidate));
+  }
+  if (pipeline_changed) {
+    pipeline_.configure(pipeline_config(candidate));
+  }
+  settings_ = candidate;
+  return protocol::ReplyStatus::ok;
+}
+
+void Application::handle_command(const protocol::Frame& frame) {
+  protocol::Command command;
+  protocol::ReplyStatus status =
+      protocol::parse_command(frame.payload, frame.payload_length, command);
+  bool changed = false;
+  if (status == protocol::ReplyStatus::ok) {
+    switch (command.id) {
+      case protocol::CommandId::rezero:
+        pipeline_.rezero();
+        break;
+      case protocol::CommandId::request_info:
+        break;
+      case protocol::CommandId::save_settings:
+        if (store_.save(settings_) != settings::StoreStatus::ok) {
+          status = protocol::ReplyStatus::storage_failed;
+          ++counters_.settings_errors;
+        } else {
+          settings_source_ = settings::SettingsSource::stored;
+          persistent_flags_ &= static_cast<std::uint16_t>(~sample_flags::kSettingsDefault);
+          changed = true;
+        }
+        break;
+      default: {
+        settings::Settings candidate = settings_;
+        protocol::apply_to_settings(command, candidate);
+        status = apply_settings(candidate);
+        changed = status == protocol::ReplyStatus::ok;
+        break;
+      }
+    }
+  }
+  if (status != protocol::ReplyStatus::ok) {
+    ++counters_.command_errors;
+  }
+  link_.send_reply(protocol::make_reply(frame, status));
+  if (status != protocol::ReplyStatus::ok) {
+    const std::uint8_t id = frame.payload_length > 0 ? frame.payload[0] : 0;
+    emit_event(protocol::EventCode::command_rejected,
+               (static_cast<std::uint32_t>(id) << 8) | static_cast<std::uint32_t>(status));
+  }
+  if (status == protocol::ReplyStatus::ok &&
+      (changed || command.id == protocol::CommandId::request_info)) {
+    emit_info();
+  }
+}
+
+}  // namespace wimu::fw
