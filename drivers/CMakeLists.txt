@@ -3,6 +3,7 @@
 add_library(wimu_drivers STATIC
   bmp085/bmp085_calibration.cpp
   bmp085/bmp085_compensation.cpp
+  bmp085/bmp085_acquisition.cpp
 )
 wimu_target_code(wimu_drivers)
 target_link_libraries(wimu_drivers PUBLIC wimu_bsp_interfaces)

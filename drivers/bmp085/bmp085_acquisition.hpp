@@ -23,7 +23,7 @@ struct Bmp085Config {
   std::uint32_t sample_period_us = 20000;    // 50 Hz
   std::uint32_t conversion_margin_us = 500;  // added to the datasheet's maximum conversion time
   std::uint8_t max_retries = 2;              // per transfer, after the first attempt
-  std::uint16_t stuck_after_samples = 50;    // identical UP this many times -> `stuck`
+  std::uint16_t stuck_after_samples = 50;    // identical UP this many times -> `stuck` (0: off)
   bool soft_reset_on_begin = false;
 };
 
@@ -52,6 +52,10 @@ inline constexpr std::uint16_t kOverrun = 1u << 9;            // a tick came bef
 inline constexpr std::uint16_t kNoData = kBusError | kNotReady | kCalibrationInvalid |
                                          kCompensationError | kWrongChipId | kOverrun;
 }  // namespace bmp085_health
+
+// What the reading fields of a sample hold when (health & kNoData) != 0: never a plausible
+// temperature or pressure.
+inline constexpr std::int32_t kInvalidReading = INT32_MIN;
 
 struct Bmp085Sample {
   std::uint16_t ut = 0;              // raw temperature in force for this sample
@@ -103,6 +107,16 @@ class Bmp085 {
   [[nodiscard]] std::uint32_t next_event_us() const { return next_event_us_; }
   [[nodiscard]] bool busy() const;
 
+  // An end-of-conversion signal (EOC pin interrupt): the conversion being waited for is done,
+  // so its result is read at the next poll() instead of at the datasheet deadline. Ignored
+  // unless a conversion is being waited for.
+  void end_of_conversion(std::uint32_t now_us);
+
+  // While a transfer is pending, poll() asks to be called again after kPendingPollUs (or on
+  // the I2C completion event), and abandons the transfer as a timeout after kTransferTimeoutUs.
+  static constexpr std::uint32_t kPendingPollUs = 100;
+  static constexpr std::uint32_t kTransferTimeoutUs = 5000;
+
   // A finished sample, once per start_sample().
   [[nodiscard]] bool sample_available() const { return sample_available_; }
   Bmp085Sample take_sample();
@@ -115,7 +129,35 @@ class Bmp085 {
   [[nodiscard]] std::uint16_t init_health() const { return init_health_; }
 
  private:
-  // Implementation-defined by the driver author; kept private.
+  enum class Phase : std::uint8_t {
+    none,
+    probe,              // read 0xD0
+    reset,              // write 0xE0 = 0xB6, then kStartUpUs of silence
+    calibration_block,  // read 22 bytes at 0xAA
+    calibration_word,   // fallback: read word calibration_word_ at 0xAA + 2 * word
+    temperature_start,  // write 0xF4 = 0x2E
+    temperature_wait,
+    temperature_read,   // read 0xF6..0xF7
+    pressure_start,     // write 0xF4 = 0x34 + (oss << 6)
+    pressure_wait,
+    pressure_read,      // read 0xF6..0xF8
+  };
+
+  // One step of the state machine; false when it has to wait (for time or for the bus).
+  bool step(std::uint32_t now_us);
+  bool step_transfer(std::uint32_t now_us);
+  void prepare_transfer(bsp::I2cTransfer& transfer);
+  void on_transfer_done(bsp::I2cStatus status, std::uint32_t now_us);
+  void on_transfer_ok(std::uint32_t now_us);
+  void on_transfer_failed(bsp::I2cStatus status, std::uint32_t now_us);
+  void enter_wait(Phase wait_phase, std::uint32_t conversion_us, std::uint32_t now_us);
+  void begin_conversions(std::uint32_t now_us);
+  void finish_init(std::uint16_t failure_health);
+  void finish_sample(std::uint32_t now_us);
+  void deliver(const Bmp085Sample& sample);
+  void add_retry();
+  [[nodiscard]] std::uint32_t quiet_window_limit_us() const;
+
   bsp::I2cBus& bus_;
   std::uint8_t address7_;
   Bmp085Config config_{};
@@ -126,6 +168,35 @@ class Bmp085 {
   Bmp085Calibration calibration_{};
   Bmp085Counters counters_{};
   std::uint16_t init_health_ = 0;
+
+  // The transfer in progress (buffers stay valid until it ends, as bsp::I2cBus requires).
+  Phase phase_ = Phase::none;
+  bool transfer_active_ = false;
+  std::uint8_t attempts_failed_ = 0;   // failed attempts of the current transfer
+  std::uint32_t transfer_started_us_ = 0;
+  std::uint8_t tx_[2] = {};
+  std::uint8_t rx_[kCalibrationBytes] = {};
+  std::uint8_t calibration_word_ = 0;
+  std::uint8_t calibration_bytes_[kCalibrationBytes] = {};
+
+  // No transfer to the chip before quiet_until_us_ while quiet_ (a conversion or the start-up
+  // after a reset runs). Also the deadline of the conversion being waited for.
+  bool quiet_ = false;
+  std::uint32_t quiet_until_us_ = 0;
+
+  // The sample being acquired and what persists between samples.
+  Bmp085Sample sample_{};
+  Bmp085Sample delivered_{};
+  std::uint8_t sample_oss_ = 0;
+  bool temperature_due_ = false;
+  std::uint16_t samples_until_temperature_ = 0;
+  bool have_temperature_ = false;
+  std::uint16_t ut_ = 0;
+  Bmp085Temperature temperature_{};
+  bool have_last_up_ = false;
+  std::uint32_t last_up_ = 0;
+  std::uint16_t same_up_count_ = 0;
+  bool stuck_reported_ = false;
 };
 
 }  // namespace wimu::drivers

@@ -16,3 +16,8 @@ wimu_gtest(test_bmp085_compensation_domain
   SOURCES test_compensation_domain.cpp
   LIBS wimu_drivers wimu_bmp085_reference_models
   LABELS drivers)
+
+wimu_gtest(test_bmp085_acquisition
+  SOURCES test_acquisition.cpp fake_bmp085_bus.cpp
+  LIBS wimu_drivers
+  LABELS drivers)
