@@ -1,0 +1,214 @@
+// The application end to end on a simulated unit: stream shape, timing, start-up without a
+// sensor, commands, settings persistence, a full link, and faults.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "firmware/sample_flags.hpp"
+#include "tests/firmware/app/unit_harness.hpp"
+
+namespace wimu::fw::test {
+namespace {
+
+namespace protocol = fw::protocol;
+constexpr std::uint64_t kSecondUs = 1000000;
+
+TEST(Application, StreamsFiftySamplesPerSecondWithContiguousIndexes) {
+  UnitHarness unit;
+  unit.run_until(10 * kSecondUs);
+  const Decoded d = unit.decoded();
+  EXPECT_EQ(d.stats.frames_rejected(), 0u);
+  // Ticks at 0, 20 ms, ..., 9.98 s: 500 started; the last finishes after its conversion.
+  ASSERT_GE(d.samples.size(), 499u);
+  ASSERT_LE(d.samples.size(), 500u);
+  for (std::size_t i = 0; i < d.samples.size(); ++i) {
+    EXPECT_EQ(d.samples[i].sample_index, i);
+  }
+  // Frame sequence numbers count every frame, without gaps.
+  for (std::size_t i = 1; i < d.sequences.size(); ++i) {
+    EXPECT_EQ(static_cast<std::uint16_t>(d.sequences[i - 1] + 1), d.sequences[i]);
+  }
+  // Info at start, after the calibration is read, and every second.
+  ASSERT_GE(d.infos.size(), 10u);
+  EXPECT_TRUE(d.infos.back().calibration_valid);
+  EXPECT_EQ(d.infos.back().settings.method, dsp::Method::b);
+}
+
+TEST(Application, FirstSecondIsFlaggedUntilTheBiasIsCaptured) {
+  UnitHarness unit;
+  unit.run_until(3 * kSecondUs);
+  const Decoded d = unit.decoded();
+  ASSERT_GT(d.samples.size(), 100u);
+  for (std::size_t i = 0; i < d.samples.size(); ++i) {
+    const bool not_valid = (d.samples[i].flags & sample_flags::kRelativeNotValid) != 0;
+    EXPECT_EQ(not_valid, i < 49) << "sample " << i;  // the 50th sample completes the mean
+    EXPECT_EQ(d.samples[i].flags & sample_flags::kNoData, 0) << "sample " << i;
+  }
+  EXPECT_NE(d.samples[0].flags & sample_flags::kTemperatureFresh, 0);
+  EXPECT_EQ(d.samples[1].flags & sample_flags::kTemperatureFresh, 0);
+  EXPECT_NE(d.samples[50].flags & sample_flags::kTemperatureFresh, 0);
+  // At rest, relative altitude stays within a few sigma of zero (B: 4-point average).
+  for (std::size_t i = 60; i < d.samples.size(); ++i) {
+    EXPECT_LT(std::abs(d.samples[i].relative_q16_m), 3 * 65536) << "sample " << i;
+  }
+}
+
+TEST(Application, TicksStayOnTheAbsoluteGridForAnHour) {
+  UnitHarness unit;
+  unit.run_until(3600 * kSecondUs + 1);
+  // Every wake-up that is a tick lies exactly on k * 20 ms: no drift however long it runs,
+  // and across the 32-bit microsecond wrap (71.6 min is not reached, the grid is exact).
+  std::set<std::uint64_t> wakes(unit.wake_ups_.begin(), unit.wake_ups_.end());
+  for (std::uint64_t k = 1; k <= 180000; k += 997) {
+    EXPECT_TRUE(wakes.count(k * 20000)) << "tick " << k;
+  }
+  EXPECT_EQ(unit.app_->samples_produced(), 180000u);
+}
+
+TEST(Application, WithoutASensorItKeepsStreamingFlaggedSamplesAndRetriesOnceASecond) {
+  UnitHarness unit(/*attach_sensor=*/false);
+  unit.run_until(5 * kSecondUs);
+  Decoded d = unit.decoded();
+  ASSERT_EQ(d.samples.size(), 250u);
+  for (const auto& s : d.samples) {
+    EXPECT_NE(s.flags & sample_flags::kSensorNotReady, 0);
+    EXPECT_NE(s.flags & sample_flags::kNoData, 0);
+    EXPECT_EQ(s.altitude_q16_m, 0);
+    EXPECT_EQ(s.relative_q16_m, 0);
+  }
+  bool probe_event = false;
+  for (const auto& e : d.events) probe_event |= e.code == protocol::EventCode::sensor_probe_failed;
+  EXPECT_TRUE(probe_event);
+  EXPECT_TRUE(unit.app_->take_watchdog_permission());  // the stream itself is alive
+
+  unit.attach_sensor();
+  unit.run_until(8 * kSecondUs);
+  d = unit.decoded();
+  bool recovered = false;
+  for (const auto& e : d.events) recovered |= e.code == protocol::EventCode::sensor_recovered;
+  EXPECT_TRUE(recovered);
+  const auto& last = d.samples.back();
+  EXPECT_EQ(last.flags & (sample_flags::kNoData | sample_flags::kSensorNotReady), 0);
+  EXPECT_GT(last.pressure_pa, 90000);
+  // Indexes stay contiguous through the outage.
+  for (std::size_t i = 0; i < d.samples.size(); ++i) EXPECT_EQ(d.samples[i].sample_index, i);
+}
+
+TEST(Application, CommandsAreAnsweredAndApplied) {
+  UnitHarness unit;
+  unit.run_until(2 * kSecondUs);
+  unit.send_command(1, protocol::make_set_method(dsp::Method::c));
+  unit.send_command(2, protocol::make_set_oss(3));            // does not fit 50 Hz
+  unit.send_command(3, protocol::make_set_ma_length(0));      // out of range
+  unit.send_command(4, protocol::make_set_ma_length(16));
+  unit.send_command(5, protocol::make_rezero());
+  unit.run_until(4 * kSecondUs);
+  const Decoded d = unit.decoded();
+  ASSERT_EQ(d.replies.size(), 5u);
+  EXPECT_EQ(d.replies[0].command_sequence, 1);
+  EXPECT_EQ(d.replies[0].status, protocol::ReplyStatus::ok);
+  EXPECT_EQ(d.replies[1].status, protocol::ReplyStatus::oss_exceeds_sample_period);
+  EXPECT_EQ(d.replies[2].status, protocol::ReplyStatus::out_of_range);
+  EXPECT_EQ(d.replies[3].status, protocol::ReplyStatus::ok);
+  EXPECT_EQ(d.replies[4].status, protocol::ReplyStatus::ok);
+  EXPECT_EQ(unit.app_->settings().method, dsp::Method::c);
+  EXPECT_EQ(unit.app_->settings().oss, 0);  // refused: unchanged
+  EXPECT_EQ(unit.app_->settings().ma_length, 16);
+  EXPECT_EQ(d.samples.back().method, dsp::Method::c);
+  EXPECT_EQ(d.infos.back().settings.ma_length, 16);
+  EXPECT_EQ(unit.app_->counters().command_errors, 2u);
+}
+
+TEST(Application, GarbageOnTheLinkIsCountedAndTheStreamGoesOn) {
+  UnitHarness unit;
+  unit.run_until(kSecondUs);
+  unit.send_raw({0x12, 0x34, 0x56, 0x00, 0xFF, 0xFF, 0x00, 0x00});
+  unit.send_command(9, protocol::make_request_info());
+  unit.run_until(2 * kSecondUs);
+  const Decoded d = unit.decoded();
+  ASSERT_EQ(d.replies.size(), 1u);
+  EXPECT_EQ(d.replies[0].command_sequence, 9);
+  EXPECT_GE(unit.app_->counters().decoder_errors, 1u);
+  EXPECT_GE(d.samples.size(), 99u);
+}
+
+TEST(Application, SavedSettingsSurviveAReboot) {
+  UnitHarness unit;
+  unit.run_until(kSecondUs);
+  unit.send_command(1, protocol::make_set_method(dsp::Method::a));
+  unit.send_command(2, protocol::make_set_p0(100000));
+  unit.send_command(3, protocol::make_save_settings());
+  unit.run_until(2 * kSecondUs);
+  ASSERT_EQ(unit.decoded().replies.size(), 3u);
+  EXPECT_EQ(unit.decoded().replies[2].status, protocol::ReplyStatus::ok);
+
+  unit.make_app();
+  unit.run_until(3 * kSecondUs);
+  EXPECT_EQ(unit.app_->settings().method, dsp::Method::a);
+  EXPECT_EQ(unit.app_->settings().p0_pa, 100000);
+  const Decoded d = unit.decoded();
+  EXPECT_EQ(d.infos.back().settings_source, settings::SettingsSource::stored);
+}
+
+TEST(Application, AFullLinkDropsWholeFramesCountsThemAndNeverStalls) {
+  UnitHarness unit;
+  unit.run_until(kSecondUs);
+  const std::size_t before = unit.decoded().samples.size();
+  unit.link_.limit_space(10);  // smaller than any frame
+  unit.run_until(2 * kSecondUs);
+  unit.link_.limit_space(std::nullopt);
+  unit.run_until(3 * kSecondUs);
+  const Decoded d = unit.decoded();
+  EXPECT_EQ(d.stats.frames_rejected(), 0u);  // nothing partial reached the wire
+  EXPECT_GE(unit.app_->counters().frames_dropped, 50u);
+  ASSERT_GT(d.samples.size(), before);
+  // The first sample after the outage says frames were lost; the indexes show which.
+  const auto& resumed = d.samples[before];
+  EXPECT_NE(resumed.flags & sample_flags::kFramesDropped, 0);
+  EXPECT_GE(resumed.sample_index, 99u);
+  EXPECT_EQ(unit.app_->samples_produced(), 150u);  // all produced, on time, none waited
+}
+
+TEST(Application, BusFaultsAreFlaggedNeverPlausibleAndRecovered) {
+  // The sensor vanishes from 2 s for 1 s (address NACK), then returns.
+  UnitHarness unit(true, "disappear=2:1");
+  unit.run_until(5 * kSecondUs);
+  const Decoded d = unit.decoded();
+  ASSERT_GE(d.samples.size(), 249u);
+  std::size_t flagged = 0;
+  for (const auto& s : d.samples) {
+    if ((s.flags & sample_flags::kBusError) != 0) {
+      ++flagged;
+      EXPECT_NE(s.flags & sample_flags::kNoData, 0);
+      EXPECT_EQ(s.altitude_q16_m, 0);
+      EXPECT_EQ(s.relative_q16_m, 0);
+    }
+  }
+  EXPECT_GE(flagged, 45u);
+  EXPECT_LE(flagged, 60u);
+  const auto& last = d.samples.back();
+  EXPECT_EQ(last.flags & sample_flags::kNoData, 0);
+  bool fault_event = false, recovered = false;
+  for (const auto& e : d.events) {
+    fault_event |= e.code == protocol::EventCode::bus_error;
+    recovered |= e.code == protocol::EventCode::sensor_recovered;
+  }
+  EXPECT_TRUE(fault_event);
+  EXPECT_TRUE(recovered);
+}
+
+TEST(Application, AWatchdogResetIsReportedAndFlagged) {
+  UnitHarness unit;
+  unit.make_app(ResetCause::watchdog);
+  unit.run_until(kSecondUs);
+  const Decoded d = unit.decoded();
+  ASSERT_FALSE(d.infos.empty());
+  EXPECT_EQ(d.infos.front().reset.cause, ResetCause::watchdog);
+  bool event = false;
+  for (const auto& e : d.events) event |= e.code == protocol::EventCode::watchdog_reset;
+  EXPECT_TRUE(event);
+  EXPECT_NE(d.samples.front().flags & sample_flags::kFaultRecovered, 0);
+}
+
+}  // namespace
+}  // namespace wimu::fw::test
