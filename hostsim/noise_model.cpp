@@ -86,7 +86,8 @@ double white_sigma_m(const NoiseParameters& params, std::uint8_t oss) {
 PressureNoise::PressureNoise(const NoiseParameters& params, std::uint64_t seed)
     : params_(params), rng_(seed) {}
 
-NoiseComponents PressureNoise::sample_m(double t_s, std::uint8_t oss) {
+NoiseComponents PressureNoise::sample_m(double t_s, std::uint8_t oss,
+                                        double quantisation_step_m) {
   // Always three draws, in this order, so the sequence is independent of the parameters.
   const double w_drift = rng_.normal();
   const double w_correlated = rng_.normal();
@@ -109,12 +110,17 @@ NoiseComponents PressureNoise::sample_m(double t_s, std::uint8_t oss) {
   NoiseComponents c;
   c.drift_m = params_.drift_rate_m_per_s * t_s + slow_drift_m_;
   c.correlated_m = correlated_m_;
-  c.white_m = white_sigma_m(params_, oss) * w_white;
+  const double sigma_u = white_sigma_m(params_, oss);
+  const double analog_var =
+      sigma_u * sigma_u - quantisation_step_m * quantisation_step_m / 12.0;
+  c.white_m = (analog_var > 0.0 ? std::sqrt(analog_var) : 0.0) * w_white;
   return c;
 }
 
-double PressureNoise::sample_pa(double t_s, std::uint8_t oss, double true_pressure_pa) {
-  return -sample_m(t_s, oss).total_m() * isa::pa_per_metre(true_pressure_pa);
+double PressureNoise::sample_pa(double t_s, std::uint8_t oss, double true_pressure_pa,
+                                double quantisation_step_pa) {
+  const double pa_per_m = isa::pa_per_metre(true_pressure_pa);
+  return -sample_m(t_s, oss, quantisation_step_pa / pa_per_m).total_m() * pa_per_m;
 }
 
 }  // namespace wimu::hostsim

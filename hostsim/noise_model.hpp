@@ -64,10 +64,14 @@ class PressureNoise {
   PressureNoise(const NoiseParameters& params, std::uint64_t seed);
 
   // Noise of the pressure conversion made at `t_s` (non-decreasing between calls), in metres
-  // of altitude, for `oss`.
-  NoiseComponents sample_m(double t_s, std::uint8_t oss);
-  // The same converted to Pa at `true_pressure_pa`.
-  double sample_pa(double t_s, std::uint8_t oss, double true_pressure_pa);
+  // of altitude, for `oss`. `quantisation_step_m` is the raw reading's step at this point:
+  // sigma_u is the white noise as measured (electronics and quantisation, method.md), so the
+  // step's uniform variance step^2/12 is taken out of the white part drawn here and the
+  // quantised output has sigma_u again (0 = no quantisation follows).
+  NoiseComponents sample_m(double t_s, std::uint8_t oss, double quantisation_step_m = 0.0);
+  // The same converted to Pa at `true_pressure_pa` (`quantisation_step_pa` likewise in Pa).
+  double sample_pa(double t_s, std::uint8_t oss, double true_pressure_pa,
+                   double quantisation_step_pa = 0.0);
 
   [[nodiscard]] const NoiseParameters& parameters() const { return params_; }
 
