@@ -42,8 +42,8 @@ I2cStatus I2cMaster::start(const I2cTransfer& transfer) {
   if (recovery_needed_) {
     regs_.conclr = i2c::kEn | i2c::kSta | i2c::kSi | i2c::kAa;
     const bool freed = recover_bus();
-    regs_.conset = i2c::kEn;
     if (!freed) {
+      regs_.conset = i2c::kEn;
       ++counters_.bus_errors;
       status_ = I2cStatus::bus_error;
       return I2cStatus::bus_error;
@@ -57,7 +57,7 @@ I2cStatus I2cMaster::start(const I2cTransfer& transfer) {
   ++counters_.transfers;
   status_ = I2cStatus::pending;  // before STA: the interrupt may come at once
   regs_.conclr = i2c::kSi | i2c::kAa;
-  regs_.conset = i2c::kSta;
+  regs_.conset = i2c::kEn | i2c::kSta;  // (re-)enabled after a recovery, and START
   return I2cStatus::pending;
 }
 

@@ -69,8 +69,8 @@ inline constexpr std::uint32_t kStoreErrorConfig = 0x103;       // invalid confi
 
 class IapFlashStore final : public bsp::NvStore {
  public:
-  static constexpr std::size_t kSectorBytes = 4096;
-  static constexpr std::size_t kProgramUnitBytes = 256;
+  static constexpr std::uint32_t kSectorBytes = 4096;
+  static constexpr std::uint32_t kProgramUnitBytes = 256;
 
   explicit IapFlashStore(const IapStoreConfig& config);
   IapFlashStore(const IapFlashStore&) = delete;

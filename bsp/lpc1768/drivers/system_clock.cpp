@@ -37,7 +37,9 @@ ClockStatus apply_clock_setup(SystemControlRegisters& sc, const ClockSetup& setu
   sc.pconp = setup.pconp;
 
   // Main oscillator.
-  sc.scs = sc::kScsOscEnable | (setup.crystal_above_15mhz ? sc::kScsOscRangeHigh : 0u);
+  // Read-modify-write keeps the read-only OSCSTAT bit out of the way of the written bits.
+  sc.scs = (sc.scs & ~sc::kScsOscRangeHigh) | sc::kScsOscEnable |
+           (setup.crystal_above_15mhz ? sc::kScsOscRangeHigh : 0u);
   if (!wait_for(sc.scs, sc::kScsOscReady, sc::kScsOscReady)) {
     return ClockStatus::oscillator_failed;
   }
