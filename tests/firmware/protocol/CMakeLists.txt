@@ -9,3 +9,9 @@ wimu_gtest(test_protocol
     test_commands.cpp
   LIBS wimu_protocol
   LABELS firmware protocol)
+
+# tools/capture (host library), tested here with the protocol it decodes.
+wimu_gtest(test_capture
+  SOURCES test_capture.cpp
+  LIBS wimu_capture
+  LABELS tools protocol)
