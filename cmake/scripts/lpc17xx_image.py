@@ -8,7 +8,9 @@
 
   lpc17xx_image.py report IMAGE.elf --flash-budget N --ram-budget N [--su-dir DIR]
       Prints text/data/bss, free flash and RAM, the reserved stack and the deepest stack
-      frames from -fstack-usage; fails (exit 1) past either budget.
+      frames from -fstack-usage, then the worst-case stack bound (stack_check.py: call graph
+      from the machine code, plus one interrupt and one fault); fails (exit 1) past either
+      budget, or when the bound exceeds the reserved stack.
 """
 import argparse
 import os
@@ -83,6 +85,10 @@ def cmd_report(args):
             for size, kind, where in frames[:5]:
                 print(f"    {size:5d} B {kind:8s} {where}")
     ok = True
+    if stack:
+        import stack_check  # noqa: E402  (same folder)
+        if stack_check.check(args.elf, stack, 25, stack_check.default_objdump(), args.su_dir) != 0:
+            ok = False
     if flash_used > args.flash_budget:
         print(f"error: flash {flash_used} B exceeds the {args.flash_budget} B budget", file=sys.stderr)
         ok = False
