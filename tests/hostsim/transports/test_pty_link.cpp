@@ -1,0 +1,88 @@
+#include "hostsim/pty_link.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "hostsim/serial_port.hpp"
+
+namespace wimu::hostsim {
+namespace {
+
+std::vector<std::uint8_t> read_for(SerialPort& port, std::size_t want) {
+  std::vector<std::uint8_t> got;
+  for (int tries = 0; tries < 100 && got.size() < want; ++tries) {
+    port.wait_readable(20);
+    std::uint8_t buf[4096];
+    const long n = port.read_some(buf, sizeof buf);
+    EXPECT_GE(n, 0) << port.last_error();
+    if (n > 0) got.insert(got.end(), buf, buf + n);
+  }
+  return got;
+}
+
+TEST(PtyLink, OpensAndCarriesBinaryBytesBothWaysThroughASerialPort) {
+  PtyLink pty;
+  std::string error;
+  ASSERT_TRUE(pty.open(error)) << error;
+  ASSERT_FALSE(pty.slave_path().empty());
+  EXPECT_EQ(pty.slave_path().rfind("/dev/pts/", 0), 0u);
+  std::uint8_t buf[64];
+  EXPECT_EQ(pty.read(buf, sizeof buf), 0u);  // nothing yet, and it does not block
+
+  SerialPort port;
+  ASSERT_TRUE(port.open(pty.slave_path(), 115200, error)) << error;
+  // Raw: 0x00, CR, LF, ^C, ^D and 0xFF pass unchanged, nothing is echoed back.
+  const std::vector<std::uint8_t> frame{0x00, 0x0D, 0x0A, 0x03, 0x04, 0xFF, 0x11, 0x13, 0x00};
+  ASSERT_EQ(pty.write(frame.data(), frame.size()), frame.size());
+  EXPECT_EQ(read_for(port, frame.size()), frame);
+
+  const std::vector<std::uint8_t> command{0x00, 0x05, 0x7F, 0x0D, 0x00};
+  ASSERT_TRUE(port.write_all(command.data(), command.size(), 1000)) << port.last_error();
+  std::vector<std::uint8_t> got;
+  for (int tries = 0; tries < 100 && got.size() < command.size(); ++tries) {
+    const std::size_t n = pty.read(buf, sizeof buf);
+    got.insert(got.end(), buf, buf + n);
+    if (n == 0) port.wait_readable(10);  // just a short sleep
+  }
+  EXPECT_EQ(got, command);
+  EXPECT_EQ(read_for(port, 1).size(), 0u) << "nothing echoed";
+}
+
+TEST(PtyLink, WithoutAReaderItBuffersThenRefusesInsteadOfBlocking) {
+  PtyLink pty;
+  std::string error;
+  ASSERT_TRUE(pty.open(error)) << error;
+  const std::vector<std::uint8_t> chunk(4096, 0x42);
+  std::size_t accepted = 0;
+  for (int i = 0; i < 200; ++i) accepted += pty.write(chunk.data(), chunk.size());
+  // The kernel's pty buffer plus ours, then nothing more: write_space() says so.
+  EXPECT_LT(accepted, 200u * 4096u);
+  EXPECT_GE(accepted, PtyLink::kTransmitBufferBytes);
+  EXPECT_EQ(pty.write_space(), 0u);
+  EXPECT_EQ(pty.write(chunk.data(), chunk.size()), 0u);
+  // A late reader gets the kept bytes.
+  SerialPort port;
+  ASSERT_TRUE(port.open(pty.slave_path(), 115200, error)) << error;
+  std::uint8_t buf[4096];
+  port.wait_readable(100);
+  EXPECT_GT(port.read_some(buf, sizeof buf), 0);
+  EXPECT_EQ(buf[0], 0x42);
+}
+
+TEST(SerialPort, ReportsBadDevicesAndRates) {
+  SerialPort port;
+  std::string error;
+  EXPECT_FALSE(port.open("/nonexistent/tty", 115200, error));
+  EXPECT_NE(error.find("/nonexistent/tty"), std::string::npos);
+  EXPECT_FALSE(port.open("/dev/null", 115200, error));
+  EXPECT_NE(error.find("not a serial device"), std::string::npos) << error;
+  EXPECT_FALSE(port.open("/dev/null", 12345, error));
+  EXPECT_NE(error.find("unsupported baud"), std::string::npos);
+  std::uint8_t b = 0;
+  EXPECT_EQ(port.read_some(&b, 1), -1);
+}
+
+}  // namespace
+}  // namespace wimu::hostsim
