@@ -7,8 +7,11 @@ wimu_gtest(test_protocol
     test_messages.cpp
     test_decoder_robustness.cpp
     test_commands.cpp
+    test_seed_corpus.cpp
   LIBS wimu_protocol
   LABELS firmware protocol)
+target_compile_definitions(test_protocol PRIVATE
+  WIMU_FUZZ_ROOT="${WIMU_SOURCE_ROOT}/tests/fuzz")
 
 # tools/capture (host library), tested here with the protocol it decodes.
 wimu_gtest(test_capture

@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""Writes the frame decoder's seed corpus (run once; the files are committed).
+
+An independent Python encoder of the frame format of docs/protocol.md: header, payload,
+CRC-16/CCITT-FALSE little-endian, COBS, 0x00 delimiter."""
+import os
+import struct
+
+HERE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "corpus")
+
+
+def crc16(data: bytes) -> int:
+    crc = 0xFFFF
+    for b in data:
+        crc ^= b << 8
+        for _ in range(8):
+            crc = ((crc << 1) ^ 0x1021) & 0xFFFF if crc & 0x8000 else (crc << 1) & 0xFFFF
+    return crc
+
+
+def cobs(data: bytes) -> bytes:
+    out = bytearray()
+    block = bytearray()
+    for b in data:
+        if b == 0:
+            out.append(len(block) + 1)
+            out += block
+            block = bytearray()
+        else:
+            block.append(b)
+            if len(block) == 254:
+                out.append(255)
+                out += block
+                block = bytearray()
+    out.append(len(block) + 1)
+    out += block
+    return bytes(out)
+
+
+def frame(msg_type: int, seq: int, payload: bytes, version: int = 1) -> bytes:
+    raw = bytes([msg_type, version]) + struct.pack("<H", seq) + payload
+    raw += struct.pack("<H", crc16(raw))
+    return cobs(raw) + b"\x00"
+
+
+def sample(index: int, oss: int = 0, method: int = 1, flags: int = 0) -> bytes:
+    packed = 23843 | (oss << 19) | (method << 21)
+    return (struct.pack("<IH", index, 27898) + packed.to_bytes(3, "little") +
+            struct.pack("<h", 150) + (69964).to_bytes(3, "little") +
+            struct.pack("<iiH", 3000 << 16, -12345, flags))
+
+
+def info() -> bytes:
+    cal = [408, -72, -14383, 32741, 32757, 23153, 6190, 4, -32768, -8711, 2868]
+    words = b"".join(struct.pack("<H", w & 0xFFFF) for w in cal)
+    return (struct.pack("<I", 0) + bytes([0, 1, 0]) + struct.pack("<I", 0x1234ABCD) +
+            bytes([3]) + struct.pack("<III", 0x100, 0xFFFFFFF9, 0x20000) + words +
+            bytes([1, 0, 1]) + struct.pack("<H", 4) +
+            struct.pack("<iii", 512579404, -497375777, -473084269) +
+            struct.pack("<iHHBB", 101325, 50, 50, 0x10, 0))
+
+
+def event() -> bytes:
+    return struct.pack("<IBI", 500, 3, 0x41) + b"".join(struct.pack("<I", i) for i in range(12))
+
+
+def reply(cmd_seq: int, cmd_id: int, status: int) -> bytes:
+    return struct.pack("<HBB", cmd_seq, cmd_id, status)
+
+
+def corrupt_crc(wire: bytes) -> bytes:
+    """Changes the CRC's last byte (never into 0x00, which would be a delimiter)."""
+    last = wire[-2] ^ 0x55 or 0x01
+    return wire[:-2] + bytes([last]) + b"\x00"
+
+
+def main() -> None:
+    os.makedirs(HERE, exist_ok=True)
+    # The fuzzer reads the first byte as the decoder's accepted-type choice: 0 all, 1 unit->host,
+    # 2 host->unit.
+    seeds = {
+        "sample": b"\x01" + frame(0x01, 1, sample(1)),
+        "sample_oss2_c_nodata": b"\x01" + frame(0x01, 2, sample(2, 2, 2, 0x8001)),
+        "info": b"\x01" + frame(0x02, 3, info()),
+        "event": b"\x01" + frame(0x03, 4, event()),
+        "reply": b"\x01" + frame(0x04, 5, reply(9, 3, 4)),
+        "command_rezero": b"\x02" + frame(0x10, 6, b"\x06"),
+        "command_filter": b"\x02" + frame(0x10, 7, b"\x04" + struct.pack("<iii", 1 << 29, 0, 0)),
+        "stream": b"\x00" + b"".join(frame(0x01, s, sample(s)) for s in range(8)) +
+                  frame(0x02, 8, info()) + frame(0x03, 9, event()),
+        "bad_crc": b"\x01" + corrupt_crc(frame(0x01, 1, sample(1))),
+        "bad_version": b"\x00" + frame(0x01, 1, sample(1), version=2),
+        "unknown_type": b"\x00" + frame(0x7E, 1, sample(1)),
+        "truncated_then_good": b"\x01" + frame(0x01, 1, sample(1))[:12] + b"\x00" +
+                               frame(0x01, 2, sample(2)),
+        "empty_frames": b"\x00\x00\x00\x00" + frame(0x04, 1, reply(1, 1, 0)),
+    }
+    for name, data in seeds.items():
+        with open(os.path.join(HERE, name), "wb") as f:
+            f.write(data)
+
+
+if __name__ == "__main__":
+    main()
