@@ -201,5 +201,37 @@ TEST(SimBmp085, NoiseChangesUpBetweenConversionsAndIsSeeded) {
   EXPECT_GT(differ, 150);
 }
 
+TEST(SimBmp085, QuantisedOutputCarriesTheConfiguredWhiteNoise) {
+  // White noise only (sigma_c = 0, no drift), oss 0, 50 Hz: the compensated pressures, in
+  // metres at rho g = 12.013 Pa/m, have sigma_u = 0.47 m including the ~3 Pa UP quantisation.
+  SimBmp085Config c;
+  c.noise.sigma_c_m = 0.0;
+  c.noise.drift_sigma_m = 0.0;
+  c.noise_seed = 17;
+  Rig rig(c);
+  rig.pressure_pa = 101325.0;
+  write_regs(rig.bus, kAddr, {0xF4, 0x2E});
+  rig.clock.advance_by(4500);
+  const auto ut = static_cast<std::uint16_t>(rig.result24() >> 8);
+  const int n = 40000;
+  double sum = 0.0;
+  double sum2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    write_regs(rig.bus, kAddr, {0xF4, 0x34});
+    rig.clock.advance_by(20000);
+    drivers::Bmp085Reading r;
+    ASSERT_EQ(drivers::compensate(rig.chip.calibration(), ut, rig.result24() >> 8, 0, r),
+              drivers::CompensationStatus::ok);
+    const double m = (r.pressure_pa - 101325.0) / 12.013;
+    sum += m;
+    sum2 += m * m;
+  }
+  const double mean = sum / n;
+  const double sd = std::sqrt(sum2 / n - mean * mean);
+  EXPECT_NEAR(sd, 0.47, 0.47 * 0.015);  // SE of the SD: 0.35 %
+  // The mean is unbiased within the compensation's truncation (under 1 Pa = 0.08 m).
+  EXPECT_NEAR(mean, 0.0, 0.08);
+}
+
 }  // namespace
 }  // namespace wimu::hostsim

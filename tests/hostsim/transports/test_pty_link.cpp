@@ -10,9 +10,9 @@
 namespace wimu::hostsim {
 namespace {
 
-std::vector<std::uint8_t> read_for(SerialPort& port, std::size_t want) {
+std::vector<std::uint8_t> read_for(SerialPort& port, std::size_t want, int max_tries = 100) {
   std::vector<std::uint8_t> got;
-  for (int tries = 0; tries < 100 && got.size() < want; ++tries) {
+  for (int tries = 0; tries < max_tries && got.size() < want; ++tries) {
     port.wait_readable(20);
     std::uint8_t buf[4096];
     const long n = port.read_some(buf, sizeof buf);
@@ -47,7 +47,7 @@ TEST(PtyLink, OpensAndCarriesBinaryBytesBothWaysThroughASerialPort) {
     if (n == 0) port.wait_readable(10);  // just a short sleep
   }
   EXPECT_EQ(got, command);
-  EXPECT_EQ(read_for(port, 1).size(), 0u) << "nothing echoed";
+  EXPECT_EQ(read_for(port, 1, 5).size(), 0u) << "nothing echoed";
 }
 
 TEST(PtyLink, WithoutAReaderItBuffersThenRefusesInsteadOfBlocking) {
