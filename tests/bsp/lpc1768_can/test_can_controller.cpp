@@ -302,7 +302,8 @@ TEST_F(Fixture, InterleavedSendingAndBusKeepsFifoAcrossThePriorityWrap) {
     f.data[1] = static_cast<std::uint8_t>(next_tag >> 8);
     ++next_tag;
     ASSERT_TRUE(driver.send(f)) << i;
-    if (i % 3 != 0) sim.transmit_one();
+    if (i % 3 != 0) sim.transmit_one();  // on average as fast as the sender, in bursts
+    if (i % 3 == 2) sim.transmit_one();
   }
   for (int round = 0; round < 2000 && sim.wire.size() < 2000; ++round) {
     sim.drain_bus();
@@ -310,7 +311,7 @@ TEST_F(Fixture, InterleavedSendingAndBusKeepsFifoAcrossThePriorityWrap) {
   }
   ASSERT_EQ(sim.wire.size(), 2000u);
   for (std::uint32_t i = 0; i < 2000; ++i) {
-    const std::uint32_t tag = sim.wire[i].data[0] | (sim.wire[i].data[1] << 8);
+    const std::uint32_t tag = sim.wire[i].data[0] | (static_cast<std::uint32_t>(sim.wire[i].data[1]) << 8);
     ASSERT_EQ(tag, i) << "frame " << i << " out of order";
   }
   EXPECT_EQ(driver.driver_counters().frames_dropped, 0u);

@@ -43,6 +43,7 @@ candump=$(command -v candump || true)
 [[ -n $cansend && -n $candump ]] || die "cansend/candump not found (Debian package can-utils)"
 
 mkdir -p "$work/cache"
+work=$(cd "$work" && pwd)
 
 # --- the kernel: version from the linux-image-amd64 metapackage, the -unsigned package ------
 step="resolving the kernel version"
@@ -90,7 +91,7 @@ copy_with_libs() {
   local bin=$1 dest=$2
   cp -L "$bin" "$root/$dest"
   local lib
-  for lib in $(ldd "$bin" | awk '/=> \// {print $3} /^\s*\/[^ ]+/ {print $1}'); do
+  for lib in $(ldd "$bin" | awk '$2 == "=>" && $3 ~ /^\// {print $3} $1 ~ /^\// {print $1}'); do
     [[ -e $root$lib ]] && continue
     mkdir -p "$root$(dirname "$lib")"
     cp -L "$lib" "$root$lib"
