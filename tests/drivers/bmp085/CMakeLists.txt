@@ -21,3 +21,7 @@ wimu_gtest(test_bmp085_acquisition
   SOURCES test_acquisition.cpp fake_bmp085_bus.cpp
   LIBS wimu_drivers
   LABELS drivers)
+
+wimu_benchmark(bench_bmp085_compensation
+  SOURCES bench_compensation.cpp
+  LIBS wimu_drivers)

@@ -1,0 +1,33 @@
+# Runs one `wimu compensate` case: cmake -DWIMU=<exe> -DARGS=<args separated by |>
+#   -DEXPECT_RC=0|nonzero -DEXPECT_OUT=<exact stdout line> -DEXPECT_ERR=<regex> -P this.cmake
+# A failing case must exit non-zero with exactly one line on stderr matching EXPECT_ERR and
+# nothing on stdout.
+string(REPLACE "|" ";" args "${ARGS}")
+execute_process(COMMAND ${WIMU} compensate ${args}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(EXPECT_RC STREQUAL "0")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "expected success, got rc=${rc}, stderr: ${err}")
+  endif()
+  if(NOT out STREQUAL "${EXPECT_OUT}\n")
+    message(FATAL_ERROR "stdout '${out}' is not '${EXPECT_OUT}'")
+  endif()
+  if(NOT err STREQUAL "")
+    message(FATAL_ERROR "unexpected stderr: ${err}")
+  endif()
+else()
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "expected failure, got rc=0, stdout: ${out}")
+  endif()
+  if(NOT out STREQUAL "")
+    message(FATAL_ERROR "a failure printed on stdout: ${out}")
+  endif()
+  string(REGEX MATCHALL "\n" newlines "${err}")
+  list(LENGTH newlines n_lines)
+  if(NOT n_lines EQUAL 1)
+    message(FATAL_ERROR "expected one line on stderr, got ${n_lines}: ${err}")
+  endif()
+  if(NOT err MATCHES "${EXPECT_ERR}")
+    message(FATAL_ERROR "stderr '${err}' does not match '${EXPECT_ERR}'")
+  endif()
+endif()
