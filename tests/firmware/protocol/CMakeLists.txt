@@ -18,3 +18,5 @@ wimu_gtest(test_capture
   SOURCES test_capture.cpp
   LIBS wimu_capture
   LABELS tools protocol)
+
+wimu_benchmark(bench_protocol SOURCES bench_protocol.cpp LIBS wimu_protocol)
