@@ -1,10 +1,19 @@
 # wimu_identify: the paper's ARMA(1,1) noise identification on the PC (host only, Eigen).
 find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
 add_library(wimu_identify STATIC
+  allan.cpp
+  analyses.cpp
   arma11_fit.cpp
+  identification.cpp
+  input_loader.cpp
+  model_json.cpp
   order_check.cpp
+  preprocess.cpp
+  statistics.cpp
   whiteness.cpp
 )
 target_include_directories(wimu_identify PUBLIC ${WIMU_SOURCE_ROOT})
-target_link_libraries(wimu_identify PUBLIC Eigen3::Eigen)
+target_link_libraries(wimu_identify PUBLIC Eigen3::Eigen wimu_dsp_design wimu_dsp wimu_drivers wimu_csv
+                      nlohmann_json::nlohmann_json)
 set_property(GLOBAL APPEND PROPERTY WIMU_TOOL_LIBRARIES wimu_identify)

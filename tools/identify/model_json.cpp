@@ -1,0 +1,119 @@
+#include "tools/identify/model_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+
+#include "tools/cli/command_registry.hpp"
+
+namespace wimu::tools::identify {
+namespace {
+
+using nlohmann::json;
+
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json summary_json(const TrimmedSummary& s) {
+  return json{{"mean", number_or_null(s.mean)}, {"sd", number_or_null(s.sd)}, {"used", s.used}};
+}
+
+json map_json(const IdentifySummary& s, bool exact) {
+  auto pick = [exact](const QuantitySummary& q) { return exact ? q.exact : q.bilinear; };
+  return json{{"tau_s", summary_json(pick(s.tau_s))},
+              {"sigma_c_m", summary_json(pick(s.sigma_c_m))},
+              {"sigma_u_m", summary_json(pick(s.sigma_u_m))},
+              {"s_m", summary_json(pick(s.s_m))},
+              {"invalid_windows", exact ? s.exact_invalid : s.bilinear_invalid}};
+}
+
+}  // namespace
+
+std::string model_json(const IdentifyResult& result, const Preprocessed& data, const std::string& input,
+                       MapChoice top_level) {
+  const IdentifySummary& s = result.summary;
+  const bool exact = top_level == MapChoice::exact;
+  auto pick = [exact](const QuantitySummary& q) { return exact ? q.exact : q.bilinear; };
+  json j;
+  j["input"] = input;
+  j["map"] = exact ? "exact" : "bilinear";
+  j["tau_s"] = number_or_null(pick(s.tau_s).mean);
+  j["sigma_c_m"] = number_or_null(pick(s.sigma_c_m).mean);
+  j["sigma_u_m"] = number_or_null(pick(s.sigma_u_m).mean);
+  j["s_m"] = number_or_null(pick(s.s_m).mean);
+  j["tau_s_sd"] = number_or_null(pick(s.tau_s).sd);
+  j["sigma_c_m_sd"] = number_or_null(pick(s.sigma_c_m).sd);
+  j["sigma_u_m_sd"] = number_or_null(pick(s.sigma_u_m).sd);
+  j["s_m_sd"] = number_or_null(pick(s.s_m).sd);
+  j["a"] = number_or_null(s.a.mean);
+  j["b"] = number_or_null(s.b.mean);
+  j["ho"] = number_or_null(s.ho.mean);
+  j["a_sd"] = number_or_null(s.a.sd);
+  j["b_sd"] = number_or_null(s.b.sd);
+  j["ho_sd"] = number_or_null(s.ho.sd);
+  j["ts_s"] = result.ts_s;
+  j["sigma_u_period_s"] = result.ts_s;
+  j["windows"] = s.windows;
+  j["white_windows"] = s.white_windows;
+  j["fpe_arma11_best_windows"] = s.fpe_arma11_best;
+  j["unidentifiable_windows"] = s.unidentifiable;
+  j["bilinear"] = map_json(s, false);
+  j["exact"] = map_json(s, true);
+  j["preprocessing"] = json{{"source_rate_hz", data.source_rate_hz},
+                            {"working_rate_hz", data.working_rate_hz},
+                            {"resampled", data.resampled},
+                            {"ma_length", data.ma_length},
+                            {"decimation", data.decimation},
+                            {"gaps", data.gaps},
+                            {"segments", data.segments.size()},
+                            {"notes", data.notes}};
+  json rows = json::array();
+  for (const auto& w : result.windows) {
+    rows.push_back(json{{"window", w.index},
+                        {"segment", w.segment},
+                        {"start_s", w.start_s},
+                        {"a", w.fit.a},
+                        {"b", w.fit.b},
+                        {"ho", w.fit.ho},
+                        {"sd_a", number_or_null(w.fit.sd_a)},
+                        {"sd_b", number_or_null(w.fit.sd_b)},
+                        {"white", w.whiteness.white},
+                        {"bartlett", w.whiteness.statistic},
+                        {"identifiable", w.identifiable},
+                        {"fpe_best", w.best_order},
+                        {"tau_s", number_or_null(w.exact.tau_s)},
+                        {"sigma_c_m", number_or_null(w.exact.sigma_c_m)},
+                        {"sigma_u_m", number_or_null(w.exact.sigma_u_m)},
+                        {"tau_s_bilinear", number_or_null(w.bilinear.tau_s)},
+                        {"sigma_c_m_bilinear", number_or_null(w.bilinear.sigma_c_m)},
+                        {"sigma_u_m_bilinear", number_or_null(w.bilinear.sigma_u_m)}});
+  }
+  j["per_window"] = rows;
+  return j.dump(2) + "\n";
+}
+
+dsp::design::NoiseModel read_model_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open the model JSON");
+  json j;
+  try {
+    in >> j;
+  } catch (const json::exception& e) {
+    throw Error(path + ": not JSON: " + e.what());
+  }
+  auto get = [&](const char* key) {
+    if (!j.is_object() || !j.contains(key)) throw Error(path + ": missing key '" + std::string(key) + "'");
+    if (!j[key].is_number()) throw Error(path + ": key '" + std::string(key) + "' is not a number");
+    const double v = j[key].get<double>();
+    if (!std::isfinite(v)) throw Error(path + ": key '" + std::string(key) + "' is not finite");
+    return v;
+  };
+  dsp::design::NoiseModel m;
+  m.tau_s = get("tau_s");
+  m.sigma_c_m = get("sigma_c_m");
+  m.sigma_u_m = get("sigma_u_m");
+  m.sigma_u_period_s = j.contains("sigma_u_period_s") ? get("sigma_u_period_s") : get("ts_s");
+  return m;
+}
+
+}  // namespace wimu::tools::identify
