@@ -33,11 +33,15 @@ bool method_from_letter(char letter, Method& out) {
   }
 }
 
-bool MethodChain::configure(const ChainConfig& config) {
+bool MethodChain::accepts(const ChainConfig& config) {
   const bool method_ok =
       config.method == Method::a || config.method == Method::b || config.method == Method::c;
-  if (!method_ok || config.ma_length == 0 || config.ma_length > kMaxMovingAverageLength ||
-      !is_usable(config.whitening) || config.bias_samples == 0) {
+  return method_ok && config.ma_length != 0 && config.ma_length <= kMaxMovingAverageLength &&
+         is_usable(config.whitening) && config.bias_samples != 0;
+}
+
+bool MethodChain::configure(const ChainConfig& config) {
+  if (!accepts(config)) {
     return false;
   }
   // Every part was checked above, so none of these can fail and leave a half-applied config.

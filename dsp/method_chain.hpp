@@ -33,6 +33,9 @@ class MethodChain {
  public:
   // False (nothing changed) when any part is out of range. Resets all state and the bias.
   bool configure(const ChainConfig& config);
+  // What configure() accepts, without an instance (callers validate a change before they
+  // commit to it, and a second chain would cost 1 KiB of stack).
+  [[nodiscard]] static bool accepts(const ChainConfig& config);
   [[nodiscard]] const ChainConfig& config() const { return config_; }
   void reset();          // filters and bias capture start again
   void rezero();         // bias capture starts again; filters keep running

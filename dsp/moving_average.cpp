@@ -9,6 +9,12 @@ bool MovingAverage::set_length(std::uint16_t length) {
     return false;
   }
   length_ = length;
+  shift_ = -1;
+  for (std::int8_t k = 0; k <= 8; ++k) {
+    if (static_cast<unsigned>(length) == (1u << static_cast<unsigned>(k))) {
+      shift_ = k;
+    }
+  }
   reset();
   return true;
 }
@@ -34,6 +40,13 @@ std::int32_t MovingAverage::push(std::int32_t sample_q16_m) {
   sum_ += static_cast<std::int64_t>(sample_q16_m) - window_[next_];
   window_[next_] = sample_q16_m;
   next_ = static_cast<std::uint16_t>(next_ + 1u == length_ ? 0u : next_ + 1u);
+  if (shift_ >= 0) {
+    // Dyadic M (the paper's): round half away from zero by an arithmetic shift, floor((s + o)/M)
+    // with o = M/2 for s >= 0 and o = M - 1 - M/2 for s < 0 (= ceil((s - M/2)/M)).
+    const std::int64_t half = length_ >> 1;
+    const std::int64_t offset = sum_ < 0 ? length_ - 1 - half : half;
+    return static_cast<std::int32_t>((sum_ + offset) >> shift_);
+  }
   return rounded_divide(sum_, length_);
 }
 

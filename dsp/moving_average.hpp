@@ -23,6 +23,7 @@ class MovingAverage {
   std::int64_t sum_ = 0;
   std::uint16_t length_ = 4;
   std::uint16_t next_ = 0;
+  std::int8_t shift_ = 2;  // log2(length) when the length is a power of two (fast path), else -1
   bool primed_ = false;
 };
 
