@@ -22,7 +22,11 @@ Application::Application(const BoardServices& services)
     : services_(services),
       sensor_(services.i2c),
       link_(services.link),
-      store_(services.settings_store) {}
+      store_(services.settings_store) {
+  if (services.can != nullptr) {
+    can_.emplace(*services.can);
+  }
+}
 
 drivers::Bmp085Config Application::sensor_config(const settings::Settings& s) const {
   drivers::Bmp085Config config;
@@ -64,6 +68,9 @@ void Application::start(std::uint32_t now_us) {
     persistent_flags_ |= sample_flags::kFaultRecovered;
   }
 
+  if (can_) {
+    can_->set_node_id(settings_.can_node_id);
+  }
   next_tick_us_ = now_us;
   tick_index_ = 0;
   started_ = true;
@@ -117,6 +124,9 @@ void Application::on_tick(std::uint32_t now_us) {
     emit_info();
     refresh_counters();
     emit_event(protocol::EventCode::status, 0);
+    if (can_) {
+      can_->publish_status(static_cast<std::uint16_t>(link_.frames_dropped() & 0xFFFFu));
+    }
   }
 
   if (sensor_.calibrated()) {
@@ -192,6 +202,18 @@ void Application::emit_sample(const SampleRecord& record) {
     out.flags |= sample_flags::kFramesDropped;
   }
   link_.send_sample(out);
+  if (can_) {
+    can::CanSample c;
+    c.sample_index = out.sample_index;
+    c.altitude_q16_m = out.altitude_q16_m;
+    c.relative_q16_m = out.relative_q16_m;
+    c.pressure_pa = out.pressure_pa;
+    c.temperature_dc = out.temperature_dc;
+    c.flags = out.flags;
+    c.oss = out.oss;
+    c.method = out.method;
+    can_->publish_sample(c);
+  }
   ++samples_produced_;
   watchdog_permission_ = true;
 }
@@ -245,6 +267,18 @@ void Application::emit_info() {
   info.sample_rate_hz = settings::kSampleRateHz;
   info.settings_source = settings_source_;
   link_.send_info(info);
+  publish_can_info();
+}
+
+void Application::publish_can_info() {
+  if (!can_) {
+    return;
+  }
+  can_->set_node_id(settings_.can_node_id);
+  can::CanInfo info;
+  info.build = services_.build;
+  info.reset_cause = services_.reset.cause;
+  can_->publish_info(info);
 }
 
 void Application::emit_event(protocol::EventCode code, std::uint32_t detail) {
@@ -284,11 +318,8 @@ protocol::ReplyStatus Application::apply_settings(const settings::Settings& cand
       drivers::check_config(sensor_config(candidate)) != drivers::Bmp085ConfigStatus::ok) {
     return protocol::ReplyStatus::not_applied;
   }
-  if (pipeline_changed) {
-    SamplePipeline probe;
-    if (!probe.configure(pipeline_config(candidate))) {
-      return protocol::ReplyStatus::not_applied;
-    }
+  if (pipeline_changed && !SamplePipeline::accepts(pipeline_config(candidate))) {
+    return protocol::ReplyStatus::not_applied;
   }
   // Both checks passed: now apply, so a refused change leaves everything as it was.
   if (sensor_changed) {

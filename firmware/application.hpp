@@ -16,11 +16,13 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 
 #include "drivers/bmp085/bmp085_acquisition.hpp"
 #include "firmware/app/sample_pipeline.hpp"
 #include "firmware/app/telemetry_link.hpp"
 #include "firmware/board_services.hpp"
+#include "firmware/can/can_telemetry.hpp"
 #include "firmware/protocol/command.hpp"
 #include "firmware/protocol/event_message.hpp"
 #include "firmware/protocol/frame_decoder.hpp"
@@ -55,6 +57,7 @@ class Application {
   void on_sample(const drivers::Bmp085Sample& sample);
   void emit_sample(const SampleRecord& record);
   void emit_info();
+  void publish_can_info();
   void emit_event(protocol::EventCode code, std::uint32_t detail);
   void track_sensor_health(std::uint16_t health, std::uint32_t up);
   void receive_commands();
@@ -68,6 +71,7 @@ class Application {
   drivers::Bmp085 sensor_;
   SamplePipeline pipeline_{};
   TelemetryLink link_;
+  std::optional<can::CanTelemetry> can_;  // when the board has a CAN bus
   protocol::FrameDecoder decoder_{protocol::kHostToUnitTypes};
   settings::SettingsStore store_;
   settings::Settings settings_{};

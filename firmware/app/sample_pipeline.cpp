@@ -5,16 +5,17 @@
 
 namespace wimu::fw {
 
+bool SamplePipeline::accepts(const PipelineConfig& config) {
+  return config.p0_pa >= dsp::kIsaMinP0Pa && config.p0_pa <= dsp::kIsaMaxP0Pa &&
+         dsp::MethodChain::accepts(config.chain);
+}
+
 bool SamplePipeline::configure(const PipelineConfig& config) {
-  if (config.p0_pa < dsp::kIsaMinP0Pa || config.p0_pa > dsp::kIsaMaxP0Pa) {
+  if (!accepts(config)) {
     return false;
   }
-  dsp::MethodChain candidate;
-  if (!candidate.configure(config.chain)) {
-    return false;
-  }
-  config_ = config;
   chain_.configure(config.chain);
+  config_ = config;
   return true;
 }
 

@@ -40,6 +40,9 @@ class SamplePipeline {
   // False (nothing changed) when p0 or the chain configuration is out of range. Resets the
   // chain and the bias capture.
   bool configure(const PipelineConfig& config);
+  // What configure() would accept, without touching any state (and without a second
+  // pipeline on the stack: the moving-average window alone is 1 KiB).
+  [[nodiscard]] static bool accepts(const PipelineConfig& config);
   [[nodiscard]] const PipelineConfig& config() const { return config_; }
   void set_calibration(const drivers::Bmp085Calibration& calibration);
   // Bias capture starts again (the filters keep running).
