@@ -36,6 +36,7 @@ SimulatedUnit::SimulatedUnit(const SimulatedUnitConfig& config, bsp::ByteStream*
   fw::BoardServices services{bus_, link, clock_, flash_};
   services.reset.cause = config.reset_cause;
   services.build = config.build;
+  services.can = config.can;
   app_ = std::make_unique<fw::Application>(services);
 }
 

@@ -41,6 +41,7 @@ struct SimulatedUnitConfig {
   RecordingLinkConfig link{};
   fw::ResetCause reset_cause = fw::ResetCause::power_on;
   fw::BuildInfo build{};
+  bsp::CanBus* can = nullptr;   // the unit's CAN output (not owned; nullptr = none)
   bool realtime = false;        // pace simulated time against the wall clock
   double realtime_speed = 1.0;  // simulated seconds per wall second
 };
