@@ -1,0 +1,75 @@
+// `wimu decode CAPTURE [--out SAMPLES.csv]`: a captured byte stream (or a can-utils candump
+// log) to the samples CSV. Lost and corrupt frames are reported on stderr; the output holds
+// only frames that passed every check.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "tools/can/can_sample_decoder.hpp"
+#include "tools/can/can_samples_csv.hpp"
+#include "tools/can/candump_log.hpp"
+#include "tools/capture/capture_reader.hpp"
+#include "tools/capture/samples_csv.hpp"
+#include "tools/cli/command_registry.hpp"
+
+namespace {
+
+using namespace wimu::tools;
+
+struct Options {
+  std::string input;
+  std::string out = "-";
+};
+
+int run_candump(const Options& opt) {
+  can::CanDecodeStats stats;
+  std::vector<std::string> problems;
+  const auto rows = can::read_candump(opt.input, &stats, &problems);
+  can::CanSamplesCsv csv(opt.out);
+  for (const auto& row : rows) {
+    csv.write(row);
+  }
+  csv.close();
+  for (const auto& p : problems) {
+    std::fprintf(stderr, "%s\n", p.c_str());
+  }
+  std::fprintf(stderr, "%s: candump log, %llu frames, %llu samples, %llu incomplete, "
+               "%llu malformed, %llu from other nodes\n",
+               opt.input.c_str(), static_cast<unsigned long long>(stats.frames),
+               static_cast<unsigned long long>(stats.samples),
+               static_cast<unsigned long long>(stats.incomplete),
+               static_cast<unsigned long long>(stats.malformed),
+               static_cast<unsigned long long>(stats.not_ours));
+  return 0;
+}
+
+int run(const Options& opt) {
+  if (opt.input != "-" && can::looks_like_candump(opt.input)) {
+    return run_candump(opt);
+  }
+  const capture::Capture cap = capture::read_capture_file(opt.input);
+  if (cap.stats.samples == 0 && cap.stats.infos == 0 && cap.stats.events == 0) {
+    throw Error(opt.input + ": no valid WIMU frame in " + std::to_string(cap.stats.total_bytes) +
+                " bytes (" + capture::describe(cap.stats) + ")");
+  }
+  const capture::SamplesCsvSummary summary = capture::write_samples_csv(cap, opt.out);
+  std::fprintf(stderr, "%s: %s\n", opt.input.c_str(), capture::describe(cap.stats).c_str());
+  if (!summary.calibration_written) {
+    std::fprintf(stderr, "%s: warning: no info frame with a valid calibration; the CSV has no "
+                 "calibration comment and cannot be replayed as a raw CSV\n", opt.input.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+WIMU_COMMAND(decode, "Turn a captured byte stream (or a candump log) into the samples CSV",
+             [](CLI::App& cmd) -> CommandRun {
+               auto opt = std::make_shared<Options>();
+               cmd.add_option("CAPTURE", opt->input, "capture file (- for stdin) or candump log")
+                   ->required();
+               cmd.add_option("--out", opt->out, "samples CSV to write (default: stdout)");
+               return [opt] { return run(*opt); };
+             });

@@ -1,0 +1,121 @@
+// `wimu replay INPUT [--method A|B|C] [--ma M] [--filter FILTER.json] [--p0-pa P]
+//               [--out SAMPLES.csv] [--verify]`
+// Runs the firmware's driver maths and DSP (the unit's own sample pipeline) on a capture, a
+// raw CSV or a pressure CSV, and writes the samples CSV. On a capture, --verify recomputes
+// every sample from its raw UT/UP and compares it with what the unit sent: it prints
+// "N samples, M mismatches" and fails on any mismatch.
+//
+// Input rates: the pipeline runs once per input row, whatever the spacing of t_s (the moving
+// average length is in samples); t_s is carried through unchanged. Gaps are not filled.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "tools/capture/samples_csv.hpp"
+#include "tools/cli/command_registry.hpp"
+#include "tools/csv/csv_writer.hpp"
+#include "tools/link/command_text.hpp"
+#include "tools/replay/replay_engine.hpp"
+
+namespace {
+
+using namespace wimu::tools;
+
+struct Options {
+  std::string input;
+  std::string method;
+  std::optional<std::uint16_t> ma;
+  std::string filter;
+  std::optional<std::int32_t> p0_pa;
+  std::string out;
+  bool verify = false;
+};
+
+void write_samples(const replay::ReplayResult& result, const std::string& path) {
+  csv::CsvWriter writer(path);
+  if (result.info && result.info->calibration_valid) {
+    writer.comment(capture::calibration_comment(*result.info));
+  }
+  writer.comment("wimu replay of a " + result.input_kind + " through the firmware pipeline");
+  writer.header(capture::samples_csv_columns());
+  char time_text[32];
+  for (const replay::ReplayedSample& s : result.samples) {
+    std::vector<std::string> cells = capture::samples_csv_cells(s.sample, result.sample_rate_hz);
+    std::snprintf(time_text, sizeof time_text, "%.6f", s.t_s);
+    cells[1] = time_text;
+    if (!s.has_raw) {
+      cells[3].clear();  // ut
+      cells[4].clear();  // up
+    }
+    for (const std::string& c : cells) {
+      if (c.empty()) {
+        writer.cell_empty();
+      } else {
+        writer.cell_text(c);
+      }
+    }
+    writer.end_row();
+  }
+  writer.close();
+}
+
+int run(const Options& opt) {
+  replay::ReplayOverrides overrides;
+  if (!opt.method.empty()) {
+    overrides.method = parse_command_words({"method", opt.method}).method;
+  }
+  overrides.ma_length = opt.ma;
+  if (!opt.filter.empty()) {
+    overrides.whitening = parse_command_words({"filter", opt.filter}).whitening;
+  }
+  overrides.p0_pa = opt.p0_pa;
+
+  const replay::ReplayResult result = replay::replay_file(opt.input, overrides, opt.verify);
+  if (result.samples.empty()) {
+    throw Error(opt.input + ": no samples to replay");
+  }
+  if (!opt.out.empty()) {
+    write_samples(result, opt.out);
+  }
+  if (opt.verify) {
+    for (const replay::Mismatch& m : result.first_mismatches) {
+      std::fprintf(stderr, "sample %u: %s\n", m.sample_index, m.detail.c_str());
+    }
+    if (result.relative_unverifiable > 0) {
+      std::fprintf(stderr,
+                   "note: %zu samples follow a lost sample; their relative_m cannot be rebuilt "
+                   "and was not compared\n",
+                   result.relative_unverifiable);
+    }
+    std::printf("%zu samples, %zu mismatches\n", result.compared, result.mismatches);
+    return result.mismatches == 0 && result.compared > 0 ? 0 : 1;
+  }
+  if (opt.out.empty()) {
+    write_samples(result, "-");
+  }
+  return 0;
+}
+
+}  // namespace
+
+WIMU_COMMAND(replay, "Run the firmware's driver maths and DSP on a capture, raw CSV or pressure CSV",
+             [](CLI::App& cmd) -> CommandRun {
+               auto opt = std::make_shared<Options>();
+               cmd.add_option("INPUT", opt->input, "capture, raw CSV or pressure CSV")
+                   ->required();
+               cmd.add_option("--method", opt->method, "A (none), B (moving average), "
+                                                        "C (moving average + whitening)")
+                   ->check(CLI::IsMember({"A", "B", "C", "a", "b", "c"}));
+               cmd.add_option("--ma", opt->ma, "moving-average length (1..256)")
+                   ->check(CLI::Range(1, 256));
+               cmd.add_option("--filter", opt->filter, "whitening filter JSON from wimu design");
+               cmd.add_option("--p0-pa", opt->p0_pa, "reference pressure for the ISA altitude")
+                   ->check(CLI::Range(90000, 110000));
+               cmd.add_option("--out", opt->out, "samples CSV to write (- for stdout)");
+               cmd.add_flag("--verify", opt->verify,
+                            "compare every recomputed sample with what the unit sent");
+               return [opt] { return run(*opt); };
+             });

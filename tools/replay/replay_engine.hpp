@@ -1,0 +1,67 @@
+// Replays recorded data through the firmware's own sample pipeline (firmware/app/
+// sample_pipeline.hpp: compensation, range check, ISA altitude, method chain, bias) on the PC.
+//
+// On a capture it follows the unit: the calibration and settings of each info frame, in stream
+// order, a re-zero where the unit acknowledged one, so the recomputed samples are what the unit
+// sent, bit for bit; verify() counts every field that differs. Options (method, MA length,
+// filter, p0) replace the unit's settings, to see what another configuration would have given.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dsp/method_chain.hpp"
+#include "firmware/app/sample_pipeline.hpp"
+#include "firmware/protocol/info_message.hpp"
+#include "firmware/protocol/sample_message.hpp"
+#include "tools/capture/capture_reader.hpp"
+
+namespace wimu::tools::replay {
+
+struct ReplayOverrides {
+  std::optional<dsp::Method> method;
+  std::optional<std::uint16_t> ma_length;
+  std::optional<dsp::WhiteningCoefficientsQ29> whitening;
+  std::optional<std::int32_t> p0_pa;
+  [[nodiscard]] bool any() const { return method || ma_length || whitening || p0_pa; }
+};
+
+struct ReplayedSample {
+  fw::protocol::SampleMessage sample{};
+  double t_s = 0.0;
+  bool has_raw = true;  // false for pressure-CSV input: ut/up are not known
+};
+
+struct Mismatch {
+  std::uint32_t sample_index = 0;
+  std::string detail;  // "relative_q16_m: unit 123 replay 124"
+};
+
+struct ReplayResult {
+  std::vector<ReplayedSample> samples;
+  std::optional<fw::protocol::InfoMessage> info;  // the last info with a calibration, if any
+  std::uint16_t sample_rate_hz = 50;
+  // verify only
+  std::size_t compared = 0;
+  std::size_t mismatches = 0;
+  std::size_t relative_unverifiable = 0;  // after a gap the chain state cannot be rebuilt
+  std::vector<Mismatch> first_mismatches;  // at most 20
+  std::string input_kind;                  // "capture", "raw CSV", "pressure CSV"
+};
+
+// Replays a decoded capture. With `verify`, every recomputed sample is compared with the one
+// the unit sent (overrides must then be empty).
+ReplayResult replay_capture(const capture::Capture& capture, const ReplayOverrides& overrides,
+                            bool verify);
+
+// Replays a file: a capture, a raw CSV (calibration comment + t_s,oss,ut,up; a samples CSV is
+// one) or a pressure CSV (t_s,pressure_pa[,temperature_c]). Throws wimu::tools::Error.
+ReplayResult replay_file(const std::string& path, const ReplayOverrides& overrides, bool verify);
+
+// The pipeline configuration an info frame's settings give, after the overrides.
+fw::PipelineConfig pipeline_config_for(const fw::settings::Settings& settings,
+                                       const ReplayOverrides& overrides);
+
+}  // namespace wimu::tools::replay
