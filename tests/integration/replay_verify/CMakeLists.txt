@@ -1,0 +1,15 @@
+# `wimu replay --verify` on captures of every scenario, plain, with faults and with commands:
+# every sample must be recomputed bit for bit from its raw UT/UP.
+set(script ${CMAKE_CURRENT_SOURCE_DIR}/verify_scenario.sh)
+set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(faults "nack=0.02,calword=3:0xFFFF:0:1.5,disappear=3:1,late=6:1,frozen=8:3,stuck=11:0.5")
+foreach(scenario static stairs circle fall)
+  add_test(NAME integration.replay_verify.${scenario}
+           COMMAND ${script} $<TARGET_FILE:wimu> ${work}/plain ${scenario} 30)
+  add_test(NAME integration.replay_verify.${scenario}_faults
+           COMMAND ${script} $<TARGET_FILE:wimu> ${work}/faults ${scenario} 20 --faults ${faults})
+  add_test(NAME integration.replay_verify.${scenario}_commands
+           COMMAND ${script} $<TARGET_FILE:wimu> ${work}/commands ${scenario} 20
+                   --commands ${CMAKE_CURRENT_SOURCE_DIR}/commands.txt)
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY LABELS integration)
