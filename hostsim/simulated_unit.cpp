@@ -32,8 +32,8 @@ SimulatedUnit::SimulatedUnit(const SimulatedUnitConfig& config, bsp::ByteStream*
     bus_.set_faults(&config_.faults, DeterministicRng::derive_seed(config.seed, kFaultStream));
   }
   bus_.attach(SimBmp085::kAddress7, sensor_);
-  bsp::ByteStream& link = external_link_ != nullptr ? *external_link_ : link_;
-  fw::BoardServices services{bus_, link, clock_, flash_};
+  bsp::ByteStream* link = external_link_ != nullptr ? external_link_ : &link_;
+  fw::BoardServices services{bus_, *link, clock_, flash_};
   services.reset.cause = config.reset_cause;
   services.build = config.build;
   services.can = config.can;

@@ -22,6 +22,7 @@
 
 namespace wimu::drivers {
 
+// cppcheck-suppress shiftNegativeLHS ; this line checks exactly that implementation-defined shift
 static_assert((-1 >> 1) == -1, "arithmetic right shift of negative int32 required");
 static_assert((std::int32_t{-7357} >> 4) == -460, "arithmetic right shift required");
 static_assert((std::int64_t{-3} >> 1) == -2, "arithmetic right shift of negative int64 required");
