@@ -7,13 +7,13 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "bsp/recorded/recorded_bmp085_bus.hpp"
+
 namespace wimu::bsp::mps2 {
 
-struct LinkedTraceRow {
-  std::uint16_t ut;  // temperature reading in force for the sample
-  std::uint32_t up;  // pressure reading, already >> (8 - oss)
-  std::uint8_t oss;
-};
+// One row {ut, up, oss}: the recorded bus's own sample type, so the table the generator emits
+// is handed to bsp/recorded's RecordedBmp085Bus as it is (pointer + count, never copied).
+using LinkedTraceRow = wimu::bsp::RecordedBmp085Sample;
 
 struct LinkedTrace {
   const LinkedTraceRow* rows;

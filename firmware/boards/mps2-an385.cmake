@@ -7,7 +7,7 @@
 # beside the image (wimu-mps2-an385.trace) so that the test and tools/m3-profile replay exactly
 # the trace the image carries.
 set(WIMU_MPS2_TRACE_CSV
-    ${WIMU_SOURCE_ROOT}/tests/integration/mps2_qemu/data/static-oss0-70s.raw.csv
+    ${WIMU_SOURCE_ROOT}/tests/integration/mps2_qemu/data/stairs-oss0-seed3-70s.raw.csv
     CACHE FILEPATH "Raw CSV linked into wimu-mps2-an385.elf")
 
 set(wimu_mps2_missing)
