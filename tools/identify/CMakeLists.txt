@@ -5,6 +5,7 @@ add_library(wimu_identify STATIC
   allan.cpp
   analyses.cpp
   arma11_fit.cpp
+  evaluation.cpp
   identification.cpp
   input_loader.cpp
   model_json.cpp

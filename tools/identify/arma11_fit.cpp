@@ -30,7 +30,11 @@ PassSums innovations_pass(const double* x, std::size_t n, double phi, double the
   double dr_theta = (2.0 * phi + 2.0 * theta) / one_minus_phi2;
   double xhat = 0.0, dxhat_phi = 0.0, dxhat_theta = 0.0;
   const double theta2 = theta * theta;
-  for (std::size_t i = 0; i < n; ++i) {
+  std::size_t i = 0;
+  for (; i < n; ++i) {
+    // r_n -> 1 geometrically (r_n - 1 ~ theta^2n): once it and its derivatives are 1 and 0 to
+    // rounding, the steady-state loop below gives the same sums without log, sqrt or division.
+    if (std::fabs(r - 1.0) < 1e-15 && std::fabs(dr_phi) < 1e-13 && std::fabs(dr_theta) < 1e-13) break;
     const double u = x[i] - xhat;
     const double inv_r = 1.0 / r;
     const double inv_sqrt_r = std::sqrt(inv_r);
@@ -62,6 +66,28 @@ PassSums innovations_pass(const double* x, std::size_t n, double phi, double the
     dr_phi = next_dr_phi;
     dr_theta = next_dr_theta;
   }
+  // Steady state: r = 1, r' = 0, k = theta, dk/dphi = 0, dk/dtheta = 1.
+  double sz2 = 0.0, szd0 = 0.0, szd1 = 0.0, sdd0 = 0.0, sdd1 = 0.0, sdd2 = 0.0;
+  for (; i < n; ++i) {
+    const double u = x[i] - xhat;
+    const double dz_phi = -dxhat_phi;
+    const double dz_theta = -dxhat_theta;
+    sz2 += u * u;
+    szd0 += u * dz_phi;
+    szd1 += u * dz_theta;
+    sdd0 += dz_phi * dz_phi;
+    sdd1 += dz_phi * dz_theta;
+    sdd2 += dz_theta * dz_theta;
+    dxhat_phi = x[i] - theta * dxhat_phi;
+    dxhat_theta = u - theta * dxhat_theta;
+    xhat = phi * x[i] + theta * u;
+  }
+  s.sz2 += sz2;
+  s.szd[0] += szd0;
+  s.szd[1] += szd1;
+  s.sdd[0] += sdd0;
+  s.sdd[1] += sdd1;
+  s.sdd[2] += sdd2;
   return s;
 }
 

@@ -48,7 +48,7 @@ def main():
     except ImportError as e:  # the python3 first on PATH may lack them: say which one to use
         print(f"compare_statsmodels: {e}; run with /usr/bin/python3 (python3-statsmodels, python3-scipy)",
               file=sys.stderr)
-        return 2
+        return 77  # ctest's skip code
 
     tool_seconds = None
     with tempfile.TemporaryDirectory() as tmp:

@@ -4,3 +4,24 @@ wimu_gtest(arma11_fit_test SOURCES arma11_fit_test.cpp LIBS wimu_identify LABELS
 wimu_gtest(whiteness_order_test SOURCES whiteness_order_test.cpp LIBS wimu_identify LABELS tools)
 wimu_gtest(identification_test SOURCES identification_test.cpp LIBS wimu_identify LABELS tools)
 wimu_gtest(statistics_test SOURCES statistics_test.cpp LIBS wimu_identify LABELS tools)
+wimu_benchmark(arma11_fit_benchmark SOURCES arma11_fit_benchmark.cpp LIBS wimu_identify)
+
+# A simulated static recording for the command-line tests and the statsmodels comparison.
+add_executable(make_static_csv make_static_csv.cpp)
+target_include_directories(make_static_csv PRIVATE ${WIMU_SOURCE_ROOT})
+
+# End-to-end through the `wimu` executable (skip-friendly when the real recordings are absent).
+set(WIMU_REAL_DATA_DIR "${WIMU_SOURCE_ROOT}/../shared/data/real" CACHE PATH
+    "Folder of real static recordings used by the identify tests when present")
+add_test(NAME tools.identify.cli
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_identify_cli.py $<TARGET_FILE:wimu>
+                 $<TARGET_FILE:make_static_csv> ${CMAKE_CURRENT_BINARY_DIR}/cli-work ${WIMU_REAL_DATA_DIR})
+set_tests_properties(tools.identify.cli PROPERTIES LABELS tools)
+
+# The estimator against statsmodels ARIMA(1,0,1) on the same windows (Debian /usr/bin/python3
+# with python3-statsmodels; skipped, exit 77, when they are missing).
+add_test(NAME tools.identify.compare_statsmodels
+         COMMAND sh -c "\"$1\" \"$2\" 1500 21 && /usr/bin/python3 \"$3\" --wimu \"$4\" \"$2\""
+                 sh $<TARGET_FILE:make_static_csv> ${CMAKE_CURRENT_BINARY_DIR}/compare-static.csv
+                 ${WIMU_SOURCE_ROOT}/tools/identify/compare_statsmodels.py $<TARGET_FILE:wimu>)
+set_tests_properties(tools.identify.compare_statsmodels PROPERTIES LABELS tools SKIP_RETURN_CODE 77)

@@ -1,0 +1,86 @@
+// `wimu allan INPUT [--out ADEV.csv] [--plot ADEV.png]`: overlapping Allan deviation of a static
+// recording (any input `wimu identify` reads), a second view of the noise the paper does not
+// give: white noise falls as tau^-1/2, the Gauss-Markov part makes a hump near 1.9 tau_c, drift
+// rises at long tau.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "tools/cli/command_registry.hpp"
+#include "tools/csv/csv_writer.hpp"
+#include "tools/identify/allan.hpp"
+#include "tools/identify/input_loader.hpp"
+#include "tools/identify/preprocess.hpp"
+#include "tools/plot/plot.hpp"
+
+namespace {
+
+using namespace wimu::tools;
+using namespace wimu::tools::identify;
+
+struct Options {
+  std::string input;
+  std::string out;
+  std::string plot;
+};
+
+int run(const Options& o) {
+  LoadedInput input = load_input(o.input);
+  Preprocessed data;
+  try {
+    data = preprocess(input.series);
+  } catch (const std::invalid_argument& e) {
+    throw Error(o.input + ": " + e.what());
+  }
+  for (const auto& n : input.notes) std::printf("%s\n", n.c_str());
+  std::printf("rate %.3f Hz (working %.3f Hz), %zu segment(s); not detrended\n", data.source_rate_hz,
+              data.working_rate_hz, data.segments.size());
+  std::vector<std::vector<double>> raw;
+  for (const auto& s : data.segments) raw.push_back(s.raw.value_m);
+  const auto points = overlapping_allan(raw, 1.0 / data.working_rate_hz);
+  if (points.empty()) throw Error(o.input + ": too short for an Allan deviation");
+  std::printf("     tau_s    adev_m    terms\n");
+  for (const auto& p : points) std::printf("  %8.3f  %8.5f  %7zu\n", p.tau_s, p.adev_m, p.terms);
+  if (!o.out.empty()) {
+    csv::CsvWriter w(o.out);
+    w.header({"tau_s", "adev_m", "terms"});
+    for (const auto& p : points) {
+      w.cell(p.tau_s, 4).cell(p.adev_m, 6).cell_integer(static_cast<std::int64_t>(p.terms));
+      w.end_row();
+    }
+    w.close();
+  }
+  if (!o.plot.empty()) {
+    plot::Figure f;
+    f.title = "Overlapping Allan deviation: " + o.input;
+    f.x_label = "averaging time tau [s]";
+    f.y_label = "Allan deviation [m]";
+    f.log_x = f.log_y = true;
+    plot::Series m{"measured", {}, {}, "linespoints"};
+    plot::Series white{"white noise only (slope -1/2)", {}, {}, "lines"};
+    for (const auto& p : points) {
+      m.x.push_back(p.tau_s);
+      m.y.push_back(p.adev_m);
+      white.x.push_back(p.tau_s);
+      white.y.push_back(points.front().adev_m * std::sqrt(points.front().tau_s / p.tau_s));
+    }
+    f.series = {m, white};
+    plot::write_png(f, o.plot);
+  }
+  return 0;
+}
+
+}  // namespace
+
+WIMU_COMMAND(allan, "overlapping Allan deviation of a static recording",
+             [](CLI::App& cmd) -> wimu::tools::CommandRun {
+               auto o = std::make_shared<Options>();
+               cmd.add_option("INPUT", o->input, "capture, samples, raw, pressure or altitude CSV")->required();
+               cmd.add_option("--out", o->out, "write tau_s,adev_m,terms CSV");
+               cmd.add_option("--plot", o->plot, "write a PNG");
+               return [o] { return run(*o); };
+             });

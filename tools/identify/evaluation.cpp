@@ -1,0 +1,170 @@
+#include "tools/identify/evaluation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "firmware/sample_flags.hpp"
+#include "tools/cli/command_registry.hpp"
+#include "tools/csv/csv_table.hpp"
+
+namespace wimu::tools::identify {
+namespace {
+
+void check_increasing(const csv::CsvTable& table, std::size_t row, double t, const std::vector<double>& times) {
+  if (!times.empty() && !(t > times.back())) {
+    char buffer[128];
+    std::snprintf(buffer, sizeof buffer, "t_s not increasing (%.6f after %.6f)", t, times.back());
+    table.fail(row, buffer);
+  }
+}
+
+// Index of the last truth sample at or before t (t within the span).
+std::size_t locate(const std::vector<double>& t_s, double t) {
+  auto it = std::upper_bound(t_s.begin(), t_s.end(), t);
+  return static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, (it - t_s.begin()) - 1));
+}
+
+}  // namespace
+
+TruthTrack read_truth_csv(const std::string& path) {
+  const auto table = csv::read_csv_file(path);
+  const std::size_t t_col = table.column("t_s");
+  const std::size_t h_col = table.column("height_m");
+  const auto p_col = table.find_column("plateau");
+  TruthTrack truth;
+  for (std::size_t r = 0; r < table.row_count(); ++r) {
+    const double t = table.number(r, t_col);
+    check_increasing(table, r, t, truth.t_s);
+    truth.t_s.push_back(t);
+    truth.height_m.push_back(table.number(r, h_col));
+    int plateau = -1;
+    if (p_col && !table.is_empty(r, *p_col)) {
+      const std::int64_t p = table.integer(r, *p_col);
+      if (p < -1 || p > 1000000) table.fail(r, "plateau out of range");
+      plateau = static_cast<int>(p);
+    }
+    truth.plateau.push_back(plateau);
+  }
+  if (truth.t_s.size() < 2) throw Error(path + ":" + std::to_string(table.header_line()) + ": the truth has fewer than 2 samples");
+  return truth;
+}
+
+EstimateTrack read_estimate_csv(const std::string& path) {
+  const auto table = csv::read_csv_file(path);
+  const std::size_t t_col = table.column("t_s");
+  const std::size_t v_col = table.column("relative_m");
+  const auto f_col = table.find_column("flags");
+  const auto m_col = table.find_column("method");
+  EstimateTrack e;
+  for (std::size_t r = 0; r < table.row_count(); ++r) {
+    const double t = table.number(r, t_col);
+    check_increasing(table, r, t, e.t_s);
+    if (m_col && e.method.empty()) e.method = std::string(table.text(r, *m_col));
+    if (f_col) {
+      const std::int64_t flags = table.integer(r, *f_col);
+      if (flags < 0 || flags > 0xFFFF) table.fail(r, "flags out of range 0..65535");
+      const auto bad = fw::sample_flags::kNoData | fw::sample_flags::kRelativeNotValid;
+      if ((static_cast<std::uint32_t>(flags) & bad) != 0) {
+        ++e.skipped_flagged;
+        continue;
+      }
+    }
+    auto v = table.optional_number(r, v_col);
+    if (!v) {
+      ++e.skipped_missing;
+      continue;
+    }
+    e.t_s.push_back(t);
+    e.relative_m.push_back(*v);
+  }
+  if (e.t_s.empty()) throw Error(path + ":" + std::to_string(table.header_line()) + ": no valid estimate samples");
+  return e;
+}
+
+Evaluation evaluate(const TruthTrack& truth, const EstimateTrack& estimate, double max_lag_s) {
+  Evaluation ev;
+  const double t_first = truth.t_s.front();
+  const double t_last = truth.t_s.back();
+  auto truth_at = [&](double t) {
+    const std::size_t i = locate(truth.t_s, t);
+    if (i + 1 >= truth.t_s.size()) return truth.height_m.back();
+    const double f = (t - truth.t_s[i]) / (truth.t_s[i + 1] - truth.t_s[i]);
+    return truth.height_m[i] + f * (truth.height_m[i + 1] - truth.height_m[i]);
+  };
+  // Sample period of the estimate (median step), for the lag search.
+  std::vector<double> steps;
+  for (std::size_t i = 1; i < estimate.t_s.size(); ++i) steps.push_back(estimate.t_s[i] - estimate.t_s[i - 1]);
+  double period = 0.02;
+  if (!steps.empty()) {
+    std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+    period = steps[steps.size() / 2];
+  }
+  const auto max_lag = static_cast<std::size_t>(std::max(0.0, std::floor(max_lag_s / period + 1e-9)));
+  double best = HUGE_VAL;
+  for (std::size_t lag = 0; lag <= max_lag && lag < estimate.t_s.size(); ++lag) {
+    // Estimate sample i + lag compared with the truth at the time of sample i.
+    double ss = 0.0, sum = 0.0, tss = 0.0;
+    std::size_t n = 0, outside = 0;
+    for (std::size_t i = 0; i + lag < estimate.t_s.size(); ++i) {
+      const double t = estimate.t_s[i];
+      if (t < t_first || t > t_last) {
+        ++outside;
+        continue;
+      }
+      const double h = truth_at(t);
+      const double d = estimate.relative_m[i + lag] - h;
+      ss += d * d;
+      sum += d;
+      tss += h * h;
+      ++n;
+    }
+    if (n == 0) {
+      if (lag == 0) throw Error("the estimate and the truth do not overlap in time");
+      break;
+    }
+    const double rmse = std::sqrt(ss / static_cast<double>(n));
+    if (lag == 0) {
+      ev.samples = n;
+      ev.outside_truth = outside;
+      ev.rmse_m = rmse;
+      ev.bias_m = sum / static_cast<double>(n);
+      ev.truth_rms_m = std::sqrt(tss / static_cast<double>(n));
+    }
+    if (rmse < best) {
+      best = rmse;
+      ev.best_lag_s = static_cast<double>(lag) * period;
+      ev.rmse_at_best_lag_m = rmse;
+    }
+  }
+  // Plateaus (at lag 0).
+  std::map<int, std::vector<std::pair<double, double>>> groups;
+  for (std::size_t i = 0; i < estimate.t_s.size(); ++i) {
+    const double t = estimate.t_s[i];
+    if (t < t_first || t > t_last) continue;
+    std::size_t j = locate(truth.t_s, t);
+    if (j + 1 < truth.t_s.size() && (truth.t_s[j + 1] - t) < (t - truth.t_s[j])) ++j;
+    if (truth.plateau[j] < 0) continue;
+    groups[truth.plateau[j]].emplace_back(estimate.relative_m[i], truth_at(t));
+  }
+  for (const auto& [plateau, values] : groups) {
+    PlateauStats p;
+    p.plateau = plateau;
+    p.samples = values.size();
+    double sum = 0.0, ref = 0.0;
+    for (const auto& [v, h] : values) {
+      sum += v;
+      ref += h;
+    }
+    p.mean_m = sum / static_cast<double>(p.samples);
+    p.reference_m = ref / static_cast<double>(p.samples);
+    double ss = 0.0;
+    for (const auto& [v, h] : values) ss += (v - p.mean_m) * (v - p.mean_m);
+    p.sd_m = p.samples > 1 ? std::sqrt(ss / static_cast<double>(p.samples - 1)) : 0.0;
+    ev.plateaus.push_back(p);
+  }
+  return ev;
+}
+
+}  // namespace wimu::tools::identify
