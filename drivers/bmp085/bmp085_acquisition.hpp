@@ -151,7 +151,6 @@ class Bmp085 {
   void on_transfer_ok(std::uint32_t now_us);
   void on_transfer_failed(bsp::I2cStatus status, std::uint32_t now_us);
   void enter_wait(Phase wait_phase, std::uint32_t conversion_us, std::uint32_t now_us);
-  void begin_conversions(std::uint32_t now_us);
   void finish_init(std::uint16_t failure_health);
   void finish_sample(std::uint32_t now_us);
   void deliver(const Bmp085Sample& sample);
