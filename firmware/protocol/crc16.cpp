@@ -41,12 +41,30 @@ constexpr std::uint16_t kTable[256] = {
 };
 }  // namespace
 
+namespace {
+// One table step. The register is kept in 32 bits: bits 0..15 are the CRC, bits above only
+// collect shifted-out high bytes, which never reach the table index (bits 8..15), so the
+// 16-bit truncation is done once at the end instead of once per byte.
+inline std::uint32_t crc_step(std::uint32_t reg, std::uint8_t byte) {
+  return (reg << 8) ^ kTable[((reg >> 8) ^ byte) & 0xFFu];
+}
+}  // namespace
+
+// Two bytes per loop pass halve the loop overhead: about 6 Cortex-M3 instructions a byte
+// instead of 9 (docs/m3-profile.md).
 std::uint16_t crc16_ccitt_false_update(std::uint16_t crc, const std::uint8_t* data,
                                        std::size_t length) {
-  for (std::size_t i = 0; i < length; ++i) {
-    crc = static_cast<std::uint16_t>((crc << 8) ^ kTable[((crc >> 8) ^ data[i]) & 0xFFu]);
+  std::uint32_t reg = crc;
+  const std::uint8_t* const pairs_end = data + (length & ~static_cast<std::size_t>(1));
+  while (data != pairs_end) {
+    reg = crc_step(reg, data[0]);
+    reg = crc_step(reg, data[1]);
+    data += 2;
   }
-  return crc;
+  if ((length & 1u) != 0) {
+    reg = crc_step(reg, *data);
+  }
+  return static_cast<std::uint16_t>(reg);
 }
 
 }  // namespace wimu::fw::protocol

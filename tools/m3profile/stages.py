@@ -28,7 +28,7 @@ _ROOTS = [
     ("float_bias", ["wimu::bsp::mps2::FloatReferenceChain::remove_bias"]),
     ("float_chain_glue", ["wimu::bsp::mps2::FloatReferenceChain::push"]),
     ("sensor_driver", ["wimu::drivers::Bmp085::"]),
-    ("recorded_bus", ["wimu::bsp::recorded::"]),
+    ("recorded_bus", ["wimu::bsp::RecordedBmp085Bus::"]),
     ("pipeline_glue", ["wimu::fw::SamplePipeline::process"]),
     ("bench_glue", ["wimu_bench_sample"]),
     ("method_chain_glue", ["wimu::dsp::MethodChain::push"]),
