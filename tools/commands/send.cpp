@@ -29,6 +29,7 @@ struct Options {
   std::string port;
   std::uint32_t baud = 115200;
   double timeout_s = 2.0;
+  std::string verb;
   std::vector<std::string> words;
 };
 
@@ -82,10 +83,16 @@ WIMU_COMMAND(send, "Send one command to a unit and wait for its reply",
                cmd.add_option("--baud", opt->baud, "baud rate")->capture_default_str();
                cmd.add_option("--timeout", opt->timeout_s, "seconds to wait for the reply")
                    ->capture_default_str();
-               cmd.add_option("COMMAND", opt->words,
+               // The command words are taken as they come (`method C`, `filter F.json`): the
+               // first is a positional, the rest CLI11's extras.
+               cmd.add_option("COMMAND", opt->verb,
                               "method A|B|C, ma M, oss K, p0 PA, filter FILTER.json, rezero, "
                               "info, save, node ID, tperiod N")
-                   ->required()
-                   ->allow_extra_args(false);
-               return [opt] { return run(*opt); };
+                   ->required();
+               cmd.allow_extras();
+               return [opt, &cmd] {
+                 opt->words = {opt->verb};
+                 for (const std::string& w : cmd.remaining()) opt->words.push_back(w);
+                 return run(*opt);
+               };
              });
