@@ -7,6 +7,10 @@ decodes it with `wimu decode`, replays the same raw trace with `wimu replay --me
 compares every field of every sample (tools/m3profile/samples_compare.py). Fails, never skips,
 when anything is missing: QEMU, the toolchain, the application library, the trace, `wimu`.
 
+The trace (firmware/boards/mps2-an385.cmake, WIMU_MPS2_TRACE_CSV) carries a `flags` column
+besides t_s,oss,ut,up: replay takes the unit's application bits (temperature fresh) from it,
+the image computes its own, so every field, flags included, is compared.
+
   run_mps2_qemu.py --wimu PATH [--build-dir DIR] [--methods A,B,C] [--min-samples 3000]
                    [--no-build] [--timeout S] [--keep DIR]
   run_mps2_qemu.py --smoke [--build-dir DIR]     bring-up image: UART text and exit status
