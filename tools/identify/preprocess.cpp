@@ -8,9 +8,11 @@
 namespace wimu::tools::identify {
 namespace {
 
-std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+// Exactly the arguments the format names, so the compiler and cppcheck can check each call.
+template <typename... Args>
+std::string format(const char* fmt, Args... args) {
   char buffer[256];
-  std::snprintf(buffer, sizeof buffer, fmt, a, b, c);
+  std::snprintf(buffer, sizeof buffer, fmt, args...);
   return buffer;
 }
 
