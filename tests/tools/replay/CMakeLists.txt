@@ -1,0 +1,2 @@
+wimu_benchmark(bench_replay SOURCES bench_replay.cpp LIBS wimu_replay wimu_hostsim)
+set_tests_properties(bench.bench_replay PROPERTIES ENVIRONMENT WIMU_BENCH_SECONDS=30)
