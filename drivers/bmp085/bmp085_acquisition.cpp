@@ -10,6 +10,9 @@
 // - Retries follow at once (the chip is idle when a read or a start write fails). A start
 //   write that failed ambiguously (timeout, bus error) may still have started a conversion;
 //   its retry restarts it, and the result is read a full conversion time after the retry.
+// - At the deadline SCO (0xF4 bit 5) is read before the result: on a healthy chip the
+//   conversion has ended by then, so this is not traffic during a conversion. Only a chip that
+//   is late gets re-checks while it converts, one per kLateRecheckUs, a bounded number.
 #include "drivers/bmp085/bmp085_acquisition.hpp"
 
 #include "bsp/clock.hpp"
@@ -40,10 +43,17 @@ const char* to_string(Bmp085ConfigStatus status) {
 
 // A sample that reads temperature needs, back to back: 4.5 ms + margin (temperature) and
 // conversion(oss) + margin (pressure). With the default 500 us margin at 50 Hz (20 ms):
-//   oss 0: 10.0 ms, oss 1: 13.0 ms, oss 2: 19.0 ms (accepted: 1.0 ms is left for the four
-//   transfers, about 0.45 ms at 400 kHz but about 1.6 ms at 100 kHz, so oss 2 at 50 Hz needs
-//   the 400 kHz bus or the temperature samples overrun), oss 3: 31.0 ms (rejected; even
-//   pressure alone, 26 ms, would not fit).
+//   oss 0: 10.0 ms, oss 1: 13.0 ms, oss 2: 19.0 ms (accepted, see below), oss 3: 31.0 ms
+//   (rejected; even pressure alone, 26 ms, would not fit).
+// The transfers come on top (they are sequential with the waits) and are not part of this
+// rule, which does not know the bus speed. Bits per transfer (S, 9 per byte, Sr, P):
+//   start write 0xF4=cmd 29; SCO read 39; UT read 48; UP read 57.
+//   Temperature + pressure sample: 29 + 39 + 48 + 29 + 39 + 57 = 241 bits (163 before the two
+//   SCO reads were added) = 0.60 ms at 400 kHz (was 0.41 ms), 2.41 ms at 100 kHz.
+// So oss 2 at 50 Hz still fits at 400 kHz: 19.0 + 0.60 = 19.60 ms, 0.40 ms left for interrupt
+// and poll latency (was 0.59 ms); at 100 kHz it did not fit before (19 + 1.63 ms) and does not
+// now (19 + 2.41 ms): the temperature samples would overrun. A late chip (SCO = 1) needs more
+// than this by design and is given up rather than allowed to overrun (see on_sco_read()).
 Bmp085ConfigStatus check_config(const Bmp085Config& config) {
   if (config.oss > bmp085_reg::kMaxOss) {
     return Bmp085ConfigStatus::oss_out_of_range;
@@ -130,6 +140,7 @@ void Bmp085::start_sample(std::uint32_t now_us) {
 
   sample_ = Bmp085Sample{};
   sample_oss_ = config_.oss;
+  sample_start_us_ = now_us;
   sample_.oss = sample_oss_;
   temperature_due_ = !have_temperature_ || samples_until_temperature_ == 0;
   if (temperature_due_) {
@@ -153,6 +164,7 @@ void Bmp085::poll(std::uint32_t now_us) {
 
 void Bmp085::end_of_conversion(std::uint32_t now_us) {
   if (phase_ == Phase::temperature_wait || phase_ == Phase::pressure_wait) {
+    eoc_seen_ = true;  // the pin says done: no SCO read needed
     quiet_until_us_ = now_us;
     next_event_us_ = now_us;
   }
@@ -174,10 +186,14 @@ bool Bmp085::step(std::uint32_t now_us) {
       // The deadline has passed (quiet_ is over): read now, and say so if we are late.
       const std::int32_t late_us = bsp::time_diff_us(now_us, quiet_until_us_);
       if (late_us > 0 && static_cast<std::uint32_t>(late_us) > config_.conversion_margin_us) {
-        ++counters_.late_reads;
-        sample_.health |= bmp085_health::kLate;
+        mark_late();
       }
-      phase_ = phase_ == Phase::temperature_wait ? Phase::temperature_read : Phase::pressure_read;
+      const bool temperature = phase_ == Phase::temperature_wait;
+      if (eoc_seen_) {
+        phase_ = temperature ? Phase::temperature_read : Phase::pressure_read;
+      } else {
+        phase_ = temperature ? Phase::temperature_check : Phase::pressure_check;
+      }
       attempts_failed_ = 0;
       return true;
     }
@@ -219,6 +235,11 @@ void Bmp085::prepare_transfer(bsp::I2cTransfer& transfer) {
       tx_[0] = bmp085_reg::kControl;
       tx_[1] = bmp085_reg::start_pressure(sample_oss_);
       transfer.write_length = 2;
+      break;
+    case Phase::temperature_check:
+    case Phase::pressure_check:
+      tx_[0] = bmp085_reg::kControl;
+      transfer.read_length = 1;
       break;
     case Phase::temperature_read:
       tx_[0] = bmp085_reg::kResultMsb;
@@ -332,6 +353,51 @@ void Bmp085::enter_wait(Phase wait_phase, std::uint32_t conversion_us, std::uint
   quiet_ = true;
   quiet_until_us_ = now_us + conversion_us + config_.conversion_margin_us;
   next_event_us_ = quiet_until_us_;
+  eoc_seen_ = false;
+  conversion_late_ = false;
+  late_rechecks_ = 0;
+}
+
+void Bmp085::mark_late() {
+  sample_.health |= bmp085_health::kLate;
+  if (!conversion_late_) {
+    conversion_late_ = true;
+    ++counters_.late_reads;  // once per late conversion, however many re-checks it takes
+  }
+}
+
+void Bmp085::on_sco_read(std::uint32_t now_us) {
+  const bool temperature = phase_ == Phase::temperature_check;
+  attempts_failed_ = 0;
+  if ((rx_[0] & bmp085_reg::kControlSco) == 0) {
+    phase_ = temperature ? Phase::temperature_read : Phase::pressure_read;
+    return;
+  }
+  // Still converting: 0xF6..0xF8 hold the previous result. Never read them now.
+  mark_late();
+  const std::uint32_t recheck_us = now_us + kLateRecheckUs;
+  // What the sample still needs after a re-check that finds the conversion done (transfers
+  // aside): for the temperature, the whole pressure conversion.
+  const std::int64_t needed_after_us =
+      temperature ? std::int64_t{bmp085_reg::pressure_conversion_us(sample_oss_)} +
+                        config_.conversion_margin_us
+                  : 0;
+  const std::int64_t left_after_us = bsp::time_diff_us(
+      sample_start_us_ + config_.sample_period_us, recheck_us);
+  quiet_ = true;
+  quiet_until_us_ = recheck_us;
+  next_event_us_ = recheck_us;
+  // The re-check must come strictly before the next tick (the scheduler's start_sample() at
+  // the period end would otherwise abandon the sample as an overrun first).
+  if (late_rechecks_ >= kMaxLateRechecks || left_after_us <= needed_after_us) {
+    // It would not end in this period: give the sample up as no data. The chip stays quiet
+    // until recheck_us; a conversion still running then is restarted by the next sample.
+    sample_.health |= bmp085_health::kLate | bmp085_health::kBusError;
+    finish_sample(now_us);
+    return;
+  }
+  ++late_rechecks_;
+  phase_ = temperature ? Phase::temperature_wait : Phase::pressure_wait;
 }
 
 void Bmp085::on_transfer_ok(std::uint32_t now_us) {
@@ -403,6 +469,10 @@ void Bmp085::on_transfer_ok(std::uint32_t now_us) {
     }
     case Phase::temperature_start:
       enter_wait(Phase::temperature_wait, bmp085_reg::kTemperatureConversionUs, now_us);
+      return;
+    case Phase::temperature_check:
+    case Phase::pressure_check:
+      on_sco_read(now_us);
       return;
     case Phase::temperature_read:
       sample_.ut = bmp085_reg::raw_temperature(rx_[0], rx_[1]);

@@ -1,11 +1,20 @@
 // The BMP085 acquisition state machine. The scheduler drives it; it never sleeps or
 // busy-waits. Per sample (one call of start_sample() per 50 Hz tick):
 //
-//   [temperature due] write 0xF4=0x2E -> wait 4.5 ms + margin -> read 0xF6..0xF7 (UT)
-//   write 0xF4=0x34+(oss<<6) -> wait conversion(oss) + margin -> read 0xF6..0xF8 (UP)
+//   [temperature due] write 0xF4=0x2E -> wait 4.5 ms + margin -> read 0xF4 (SCO)
+//                     -> read 0xF6..0xF7 (UT)
+//   write 0xF4=0x34+(oss<<6) -> wait conversion(oss) + margin -> read 0xF4 (SCO)
+//                     -> read 0xF6..0xF8 (UP)
 //
 // "wait" is a deadline: poll() returns at once and next_event_us() says when to call again.
-// No transfer is made to the chip while it converts. Start-up (begin()) probes the chip id,
+// No transfer is made to the chip while it converts. At the deadline the chip should be done;
+// the one-byte read of 0xF4 checks it (SCO, bit 5, is 1 while a conversion runs), because a
+// chip slower than the datasheet still holds the PREVIOUS result in 0xF6..0xF8, a plausible
+// wrong value. SCO = 1: the sample is flagged kLate, the chip is left alone for
+// kLateRecheckUs, and SCO is read again; a conversion that ends in time is delivered (kLate);
+// one that has not ended when the rest of the sample would no longer fit the period, or after
+// kMaxLateRechecks re-checks, ends the sample with kLate | kBusError (no data), never with the
+// stale result. An end_of_conversion() signal replaces the SCO read. Start-up (begin()) probes the chip id,
 // optionally soft-resets, and reads the calibration, with bounded retries, the same way.
 #pragma once
 
@@ -44,7 +53,11 @@ inline constexpr std::uint16_t kNotReady = 1u << 2;           // not probed/cali
 inline constexpr std::uint16_t kCalibrationInvalid = 1u << 3; // calibration read was rejected
 inline constexpr std::uint16_t kOutOfRange = 1u << 4;         // outside 300..1100 hPa / -40..85 C
 inline constexpr std::uint16_t kStuck = 1u << 5;              // UP unchanged for N samples
-inline constexpr std::uint16_t kLate = 1u << 6;               // a result was read late
+// kLate: a result was read late: the scheduler polled more than one margin after the
+// deadline, or the chip was still converting at the deadline (SCO = 1). Alone, the value is
+// valid (a late but finished conversion). kLate | kBusError: the conversion did not finish in
+// time and the sample was given up (no data; the stale result registers were not used).
+inline constexpr std::uint16_t kLate = 1u << 6;
 inline constexpr std::uint16_t kCompensationError = 1u << 7;  // the maths refused (divisor 0)
 inline constexpr std::uint16_t kWrongChipId = 1u << 8;        // chip id != 0x55
 inline constexpr std::uint16_t kOverrun = 1u << 9;            // a tick came before the last sample ended
@@ -116,6 +129,14 @@ class Bmp085 {
   // the I2C completion event), and abandons the transfer as a timeout after kTransferTimeoutUs.
   static constexpr std::uint32_t kPendingPollUs = 100;
   static constexpr std::uint32_t kTransferTimeoutUs = 5000;
+  // A chip found still converting (SCO = 1) at the deadline is left alone this long before
+  // SCO is read again. 1 ms, not one margin: each re-check is a transfer while the chip
+  // converts (which the datasheet advises against), so they are kept few (at most about 15 in a
+  // 20 ms period), and 1 ms of extra latency is small against the 20 ms period. Independent of
+  // conversion_margin_us, which may be configured to 0.
+  static constexpr std::uint32_t kLateRecheckUs = 1000;
+  // At most this many re-checks per conversion, whatever the sample period.
+  static constexpr std::uint8_t kMaxLateRechecks = 16;
 
   // A finished sample, once per start_sample().
   [[nodiscard]] bool sample_available() const { return sample_available_; }
@@ -137,9 +158,11 @@ class Bmp085 {
     calibration_word,   // fallback: read word calibration_word_ at 0xAA + 2 * word
     temperature_start,  // write 0xF4 = 0x2E
     temperature_wait,
+    temperature_check,  // read 0xF4: SCO must be 0
     temperature_read,   // read 0xF6..0xF7
     pressure_start,     // write 0xF4 = 0x34 + (oss << 6)
     pressure_wait,
+    pressure_check,     // read 0xF4: SCO must be 0
     pressure_read,      // read 0xF6..0xF8
   };
 
@@ -151,6 +174,8 @@ class Bmp085 {
   void on_transfer_ok(std::uint32_t now_us);
   void on_transfer_failed(bsp::I2cStatus status, std::uint32_t now_us);
   void enter_wait(Phase wait_phase, std::uint32_t conversion_us, std::uint32_t now_us);
+  void on_sco_read(std::uint32_t now_us);
+  void mark_late();
   void finish_init(std::uint16_t failure_health);
   void finish_sample(std::uint32_t now_us);
   void deliver(const Bmp085Sample& sample);
@@ -182,11 +207,17 @@ class Bmp085 {
   // after a reset runs). Also the deadline of the conversion being waited for.
   bool quiet_ = false;
   std::uint32_t quiet_until_us_ = 0;
+  // The conversion being waited for: an EOC signal was seen (no SCO read needed), it has been
+  // counted late, and how many SCO re-checks it has had.
+  bool eoc_seen_ = false;
+  bool conversion_late_ = false;
+  std::uint8_t late_rechecks_ = 0;
 
   // The sample being acquired and what persists between samples.
   Bmp085Sample sample_{};
   Bmp085Sample delivered_{};
   std::uint8_t sample_oss_ = 0;
+  std::uint32_t sample_start_us_ = 0;  // the tick of the sample being acquired
   bool temperature_due_ = false;
   std::uint16_t samples_until_temperature_ = 0;
   bool have_temperature_ = false;

@@ -108,12 +108,15 @@ void FakeBmp085Bus::complete(std::uint32_t at_us) const {
       // The conversion starts at the STOP: its result appears after the datasheet maximum.
       conversion_running_ = true;
       conversion_cmd_ = value;
-      conversion_end_us_ = at_us + conversion_us(value);
+      conversion_end_us_ = at_us + conversion_us(value) + late_us;
       const_cast<FakeBmp085Bus*>(this)->conversions_started++;
-      // The result registers read as junk until the conversion ends.
-      regs[0xF6] = 0xEE;
-      regs[0xF7] = 0xEE;
-      regs[0xF8] = 0xEE;
+      regs[0xF4] = static_cast<std::uint8_t>(value & ~0x20u);  // reads back, SCO added below
+      if (!result_holds_previous) {
+        // The result registers read as junk until the conversion ends.
+        regs[0xF6] = 0xEE;
+        regs[0xF7] = 0xEE;
+        regs[0xF8] = 0xEE;
+      }
     }
     return;
   }
@@ -139,6 +142,11 @@ void FakeBmp085Bus::complete(std::uint32_t at_us) const {
       }
     }
     regs[0xD0] = chip_id;
+    if (reg == 0xF4) {
+      const_cast<FakeBmp085Bus*>(this)->sco_reads++;
+      const bool busy = conversion_running_ && !reached(at_us, conversion_end_us_);
+      regs[0xF4] = static_cast<std::uint8_t>(busy ? (regs[0xF4] | 0x20u) : (regs[0xF4] & ~0x20u));
+    }
     for (std::uint8_t i = 0; i < t.read_length; ++i) {
       t.read_data[i] = regs[static_cast<std::uint8_t>(reg + i)];
     }

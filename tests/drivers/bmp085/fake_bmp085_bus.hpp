@@ -50,6 +50,12 @@ class FakeBmp085Bus final : public bsp::I2cBus {
   std::uint16_t ut = 27898;          // next temperature result
   std::uint32_t up = 23843;          // next pressure result, already >> (8 - oss)
   std::uint8_t xlsb_low_bits = 0;    // the bits below UP that the chip also outputs
+  // A chip slower than the datasheet: every conversion takes this much longer (0xF4 reads
+  // SCO = 1 until it ends).
+  std::uint32_t late_us = 0;
+  // As the real chip: while converting, 0xF6..0xF8 hold the PREVIOUS result (a plausible
+  // stale value). false: they read 0xEE junk, which no test expects as a value.
+  bool result_holds_previous = false;
   void set_calibration(const Bmp085Calibration& cal);
   void set_calibration_word(std::size_t index, std::uint16_t word);
 
@@ -60,6 +66,7 @@ class FakeBmp085Bus final : public bsp::I2cBus {
   // What happened.
   std::vector<LoggedTransfer> log;
   int early_reads = 0;               // result read before the conversion had ended
+  int sco_reads = 0;                 // 0xF4 read back (SCO checks)
   int aborts = 0;
   int conversions_started = 0;
   [[nodiscard]] int transfers_during_conversion() const;

@@ -253,16 +253,21 @@ TEST(Bmp085Sampling, ExactSequenceAndTimingOss0) {
   EXPECT_FALSE(s1.temperature_fresh);
   EXPECT_EQ(s1.ut, 27898);  // the UT in force
   const auto log = rig.log_since(n0);
-  ASSERT_EQ(log.size(), 6u);
-  // temperature: start, 4.5 ms + 0.5 ms, read; pressure: start, 4.5 + 0.5 ms, read.
+  ASSERT_EQ(log.size(), 9u);
+  // temperature: start, 4.5 ms + 0.5 ms, SCO read, result read; pressure: the same with
+  // 4.5 + 0.5 ms. The SCO read comes at the deadline, when the chip has finished.
   expect_transfer(log[0], t, {0xF4, 0x2E}, 0);
-  expect_transfer(log[1], t + 5000, {0xF6}, 2);
-  expect_transfer(log[2], t + 5000, {0xF4, 0x34}, 0);
-  expect_transfer(log[3], t + 10000, {0xF6}, 3);
-  expect_transfer(log[4], t + 20000, {0xF4, 0x34}, 0);
-  expect_transfer(log[5], t + 25000, {0xF6}, 3);
+  expect_transfer(log[1], t + 5000, {0xF4}, 1);
+  expect_transfer(log[2], t + 5000, {0xF6}, 2);
+  expect_transfer(log[3], t + 5000, {0xF4, 0x34}, 0);
+  expect_transfer(log[4], t + 10000, {0xF4}, 1);
+  expect_transfer(log[5], t + 10000, {0xF6}, 3);
+  expect_transfer(log[6], t + 20000, {0xF4, 0x34}, 0);
+  expect_transfer(log[7], t + 25000, {0xF4}, 1);
+  expect_transfer(log[8], t + 25000, {0xF6}, 3);
   EXPECT_EQ(rig.bus.transfers_during_conversion(), 0);
   EXPECT_EQ(rig.bus.early_reads, 0);
+  EXPECT_EQ(rig.bus.sco_reads, 3);
 }
 
 TEST(Bmp085Sampling, EveryOssUsesItsCommandTimeAndXlsb) {
@@ -282,9 +287,11 @@ TEST(Bmp085Sampling, EveryOssUsesItsCommandTimeAndXlsb) {
     const std::uint32_t t = kT0 + 40000;
     const Bmp085Sample s = rig.sample_at(t);
     const auto log = rig.log_since(n0);
-    ASSERT_EQ(log.size(), 4u);
-    expect_transfer(log[2], t + 5000, {0xF4, cmd[oss]}, 0);
-    expect_transfer(log[3], t + 5000 + wait_us[oss], {0xF6}, 3);
+    ASSERT_EQ(log.size(), 6u);
+    expect_transfer(log[3], t + 5000, {0xF4, cmd[oss]}, 0);
+    expect_transfer(log[4], t + 5000 + wait_us[oss], {0xF4}, 1);
+    expect_transfer(log[5], t + 5000 + wait_us[oss], {0xF6}, 3);
+    EXPECT_EQ(rig.bus.transfers_during_conversion(), 0);
     EXPECT_EQ(s.up, 0x5D23C0u >> (8 - oss)) << "oss " << int{oss};
     EXPECT_EQ(s.oss, oss);
     Bmp085Reading want;
@@ -298,7 +305,10 @@ TEST(Bmp085Sampling, EveryOssUsesItsCommandTimeAndXlsb) {
 TEST(Bmp085Sampling, TemperatureOncePerNAndNoTrafficWhileConverting) {
   for (std::uint16_t n : {std::uint16_t{1}, std::uint16_t{7}, std::uint16_t{50}}) {
     for (std::uint8_t oss = 0; oss <= 2; ++oss) {
-      for (std::uint32_t pending : {0u, 200u}) {  // 4 x 200 us of bus time: 19.8 ms at oss 2
+      // 100 us per transfer (= kPendingPollUs, so the rig sees each completion at once):
+      // 6 x 100 us = 0.6 ms, the 241 bits of a temperature + pressure sample at 400 kHz;
+      // 19.6 ms at oss 2.
+      for (std::uint32_t pending : {0u, 100u}) {
         Rig rig;
         rig.bus.pending_us = pending;
         Bmp085Config c;
@@ -331,12 +341,16 @@ TEST(Bmp085Sampling, AsynchronousBusTiming) {
   const Bmp085Sample s = rig.sample_at(t);
   expect_datasheet_value(s);
   const auto log = rig.log_since(n0);
-  ASSERT_EQ(log.size(), 4u);
-  // Each wait is counted from the completion of the start write (seen 300 us later).
+  ASSERT_EQ(log.size(), 6u);
+  // Each wait is counted from the completion of the start write (seen 300 us later); each
+  // transfer starts when the one before has completed.
   expect_transfer(log[0], t, {0xF4, 0x2E}, 0);
-  expect_transfer(log[1], t + 300 + 5000, {0xF6}, 2);
-  expect_transfer(log[2], t + 300 + 5000 + 300, {0xF4, 0x34}, 0);
-  expect_transfer(log[3], t + 300 + 5000 + 300 + 300 + 5000, {0xF6}, 3);
+  expect_transfer(log[1], t + 300 + 5000, {0xF4}, 1);
+  expect_transfer(log[2], t + 300 + 5000 + 300, {0xF6}, 2);
+  expect_transfer(log[3], t + 300 + 5000 + 600, {0xF4, 0x34}, 0);
+  expect_transfer(log[4], t + 300 + 5000 + 900 + 5000, {0xF4}, 1);
+  expect_transfer(log[5], t + 300 + 5000 + 900 + 5000 + 300, {0xF6}, 3);
+  EXPECT_EQ(rig.bus.transfers_during_conversion(), 0);
 }
 
 TEST(Bmp085Sampling, WorksAcrossTheClockWrap) {
@@ -457,6 +471,148 @@ TEST(Bmp085Health, LateWhenPolledMoreThanOneMarginAfterTheDeadline) {
   EXPECT_EQ(s.health, h::kLate);
   EXPECT_EQ(s.reading.pressure_pa, 69964);
   EXPECT_EQ(rig.driver.counters().late_reads, 1u);
+}
+
+// A chip slower than the datasheet (SCO still 1 at the deadline, and, as on the real chip, the
+// result registers still holding the PREVIOUS result): the stale value is never delivered.
+TEST(Bmp085LateChip, FinishedLateConversionIsDeliveredFlaggedLate) {
+  Rig rig;
+  rig.bus.result_holds_previous = true;
+  rig.begin();
+  expect_datasheet_value(rig.sample_at(kT0 + 20000));  // UP 23843 is now in 0xF6..0xF8
+  rig.bus.up = 23900;        // the new conversion's result
+  rig.bus.late_us = 2500;    // ends at 4.5 + 2.5 = 7.0 ms, 2.0 ms after the read deadline
+  const std::size_t n0 = rig.bus.log.size();
+  const std::uint32_t t = kT0 + 40000;  // a pressure-only sample
+  const Bmp085Sample s = rig.sample_at(t);
+  EXPECT_EQ(s.health, h::kLate);
+  EXPECT_EQ(s.up, 23900u);  // the real result, not the stale 23843
+  EXPECT_NE(s.reading.pressure_pa, 69964);
+  Bmp085Reading want;
+  ASSERT_EQ(compensate(kDatasheetCalibration, 27898, 23900, 0, want), CompensationStatus::ok);
+  EXPECT_EQ(s.reading.pressure_pa, want.pressure_pa);
+  const auto log = rig.log_since(n0);
+  // Start; SCO at the deadline (busy); nothing for 1 ms; SCO (busy); 1 ms; SCO (done); result.
+  ASSERT_EQ(log.size(), 5u);
+  expect_transfer(log[0], t, {0xF4, 0x34}, 0);
+  expect_transfer(log[1], t + 5000, {0xF4}, 1);
+  expect_transfer(log[2], t + 5000 + Bmp085::kLateRecheckUs, {0xF4}, 1);
+  expect_transfer(log[3], t + 5000 + 2 * Bmp085::kLateRecheckUs, {0xF4}, 1);
+  expect_transfer(log[4], t + 5000 + 2 * Bmp085::kLateRecheckUs, {0xF6}, 3);
+  EXPECT_EQ(rig.bus.early_reads, 0);                  // the result was never read stale
+  EXPECT_EQ(rig.bus.transfers_during_conversion(), 2); // only the two SCO checks that said busy
+  EXPECT_EQ(rig.driver.counters().late_reads, 1u);    // one late conversion
+  // The chip is healthy again: no flag, no extra SCO read.
+  rig.bus.late_us = 0;
+  const Bmp085Sample s1 = rig.sample_at(kT0 + 60000);
+  EXPECT_EQ(s1.health, 0);
+  EXPECT_EQ(s1.up, 23900u);
+}
+
+TEST(Bmp085LateChip, LateTemperatureAndPressureInOneSampleStillFit) {
+  Rig rig;
+  rig.bus.result_holds_previous = true;
+  rig.begin();
+  rig.bus.late_us = 2500;  // each conversion ends 2 ms after its deadline
+  rig.bus.ut = 27900;
+  rig.bus.up = 23901;
+  const std::size_t n0 = rig.bus.log.size();
+  const std::uint32_t t = kT0 + 20000;
+  const Bmp085Sample s = rig.sample_at(t);
+  EXPECT_EQ(s.health, h::kLate);
+  EXPECT_TRUE(s.temperature_fresh);
+  EXPECT_EQ(s.ut, 27900);
+  EXPECT_EQ(s.up, 23901u);
+  const auto log = rig.log_since(n0);
+  ASSERT_EQ(log.size(), 10u);
+  expect_transfer(log[3], t + 7000, {0xF4}, 1);         // SCO at 5, 6, 7 ms: done at 7
+  expect_transfer(log[4], t + 7000, {0xF6}, 2);         // UT when SCO said done
+  expect_transfer(log[5], t + 7000, {0xF4, 0x34}, 0);
+  expect_transfer(log[9], t + 7000 + 7000, {0xF6}, 3);  // UP at 14 ms, inside the 20 ms period
+  EXPECT_EQ(rig.bus.early_reads, 0);
+  EXPECT_EQ(rig.driver.counters().late_reads, 2u);
+}
+
+TEST(Bmp085LateChip, ConversionThatNeverEndsInThePeriodGivesNoData) {
+  Rig rig;
+  rig.bus.result_holds_previous = true;
+  rig.begin();
+  expect_datasheet_value(rig.sample_at(kT0 + 20000));
+  rig.bus.up = 23900;
+  rig.bus.late_us = 30000;  // longer than the whole period
+  const std::size_t n0 = rig.bus.log.size();
+  const std::uint32_t t = kT0 + 40000;
+  const Bmp085Sample s = rig.sample_at(t);
+  expect_no_data(s);
+  EXPECT_EQ(s.health & (h::kLate | h::kBusError), h::kLate | h::kBusError);
+  const auto log = rig.log_since(n0);
+  // SCO at 5, 6, ..., 19 ms: the re-check at 20 ms would be the next tick, so it gives up at
+  // 19 ms, before the period ends, and never reads the (stale) result registers.
+  ASSERT_EQ(log.size(), 1u + 15u);
+  for (std::size_t i = 1; i < log.size(); ++i) {
+    expect_transfer(log[i], t + 5000 + 1000 * static_cast<std::uint32_t>(i - 1), {0xF4}, 1);
+  }
+  EXPECT_EQ(rig.bus.early_reads, 0);
+  EXPECT_EQ(rig.driver.counters().late_reads, 1u);
+  EXPECT_EQ(rig.driver.counters().bus_errors, 0u);  // no transfer failed
+  EXPECT_EQ(rig.driver.counters().overruns, 0u);
+  // Recovery once the chip is fast again (the next start write restarts the conversion).
+  rig.bus.late_us = 0;
+  const Bmp085Sample s1 = rig.sample_at(kT0 + 60000);
+  EXPECT_EQ(s1.health, 0);
+  EXPECT_EQ(s1.up, 23900u);
+}
+
+TEST(Bmp085LateChip, TemperatureThatNeverEndsGivesNoDataAndIsReadAgain) {
+  Rig rig;
+  rig.bus.result_holds_previous = true;
+  rig.begin();
+  rig.bus.late_us = 30000;
+  const std::size_t n0 = rig.bus.log.size();
+  const std::uint32_t t = kT0 + 20000;
+  const Bmp085Sample s = rig.sample_at(t);
+  expect_no_data(s);
+  EXPECT_EQ(s.health & (h::kLate | h::kBusError), h::kLate | h::kBusError);
+  EXPECT_FALSE(s.temperature_fresh);
+  const auto log = rig.log_since(n0);
+  // After a re-check at R the pressure conversion still needs 5 ms before the 20 ms tick:
+  // SCO at 5..14 ms, given up at 14 ms (a re-check at 15 ms would leave exactly 5 ms).
+  ASSERT_EQ(log.size(), 1u + 10u);
+  expect_transfer(log.back(), t + 14000, {0xF4}, 1);
+  EXPECT_EQ(rig.bus.early_reads, 0);
+  rig.bus.late_us = 0;
+  const Bmp085Sample s1 = rig.sample_at(kT0 + 40000);
+  EXPECT_TRUE(s1.temperature_fresh);  // the temperature is read again
+  expect_datasheet_value(s1);
+}
+
+TEST(Bmp085LateChip, ReChecksAreBoundedWhateverThePeriod) {
+  Rig rig;
+  rig.bus.result_holds_previous = true;
+  Bmp085Config c;
+  c.sample_period_us = 1000000;  // 1 Hz: the period alone would allow ~990 re-checks
+  rig.begin(c);
+  rig.bus.late_us = 900000;
+  const std::size_t n0 = rig.bus.log.size();
+  const Bmp085Sample s = rig.sample_at(kT0 + 1000000);
+  expect_no_data(s);
+  EXPECT_NE(s.health & h::kLate, 0);
+  // The temperature conversion: the SCO read at the deadline and kMaxLateRechecks re-checks.
+  EXPECT_EQ(rig.bus.sco_reads, 1 + Bmp085::kMaxLateRechecks);
+  EXPECT_EQ(rig.log_since(n0).size(), 1u + 1u + Bmp085::kMaxLateRechecks);
+  EXPECT_EQ(rig.bus.early_reads, 0);
+}
+
+TEST(Bmp085LateChip, EndOfConversionSignalNeedsNoScoRead) {
+  Rig rig;
+  rig.begin();
+  const std::uint32_t t = kT0 + 20000;
+  rig.clock.now_us = t;
+  rig.driver.start_sample(t);
+  rig.clock.now_us = t + 4600;
+  rig.driver.end_of_conversion(t + 4600);
+  rig.driver.poll(t + 4600);
+  EXPECT_EQ(rig.bus.sco_reads, 0);
 }
 
 TEST(Bmp085Health, OverrunAbandonsTheSampleAndKeepsTheChipQuiet) {
