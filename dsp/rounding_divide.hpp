@@ -16,7 +16,9 @@ inline std::int32_t rounded_divide(std::int64_t sum, std::uint32_t count) {
   const std::uint64_t n =
       (negative ? static_cast<std::uint64_t>(-sum) : static_cast<std::uint64_t>(sum)) + (count >> 1);
   const auto high = static_cast<std::uint32_t>(n >> 16);  // < 2^32 as n < 2^48
-  const std::uint32_t q_high = high / count;
+  // count >= 1 is a precondition every caller enforces (MovingAverage::set_length,
+  // BiasCapture::set_samples); a check here would cost every sample.
+  const std::uint32_t q_high = high / count;  // NOLINT(clang-analyzer-core.DivideZero)
   const std::uint32_t r_high = high - q_high * count;      // < count <= 2^16
   const std::uint32_t low = (r_high << 16) | static_cast<std::uint32_t>(n & 0xFFFFu);
   const std::uint32_t q_low = low / count;

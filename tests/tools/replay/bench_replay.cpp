@@ -40,7 +40,7 @@ void BM_DecodeCapture(benchmark::State& state) {
     samples = capture.stats.samples;
     benchmark::DoNotOptimize(capture.messages.data());
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * samples));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(samples));
 }
 BENCHMARK(BM_DecodeCapture)->Unit(benchmark::kMillisecond);
 
@@ -53,7 +53,7 @@ void BM_ReplayVerify(benchmark::State& state) {
     if (result.mismatches != 0) state.SkipWithError("replay mismatch");
     benchmark::DoNotOptimize(result.samples.data());
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * samples));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(samples));
 }
 BENCHMARK(BM_ReplayVerify)->Unit(benchmark::kMillisecond);
 
@@ -66,7 +66,7 @@ void BM_DecodeAndReplay(benchmark::State& state) {
     samples = result.compared;
     benchmark::DoNotOptimize(result.samples.data());
   }
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * samples));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(samples));
 }
 BENCHMARK(BM_DecodeAndReplay)->Unit(benchmark::kMillisecond);
 
