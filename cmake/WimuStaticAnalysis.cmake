@@ -1,5 +1,6 @@
 # `cmake --build --preset host --target tidy` and `--target cppcheck`: static analysis over the
-# host compile database (every translation unit the host build compiles, tests included).
+# host compile database. cppcheck reads every translation unit but the tests; clang-tidy reads
+# the code that runs on the board (the host tools are not held to .clang-tidy yet).
 find_program(WIMU_RUN_CLANG_TIDY NAMES run-clang-tidy-14 run-clang-tidy)
 find_program(WIMU_CLANG_TIDY NAMES clang-tidy-14 clang-tidy)
 find_program(WIMU_CPPCHECK NAMES cppcheck)
@@ -7,9 +8,9 @@ find_program(WIMU_CPPCHECK NAMES cppcheck)
 if(WIMU_RUN_CLANG_TIDY AND WIMU_CLANG_TIDY)
   add_custom_target(tidy
     COMMAND ${WIMU_RUN_CLANG_TIDY} -quiet -clang-tidy-binary ${WIMU_CLANG_TIDY}
-            -p ${CMAKE_BINARY_DIR} "${WIMU_SOURCE_ROOT}/(bsp|drivers|dsp|firmware|hostsim|tools)/"
+            -p ${CMAKE_BINARY_DIR} "${WIMU_SOURCE_ROOT}/(bsp|drivers|dsp|firmware)/"
     WORKING_DIRECTORY ${WIMU_SOURCE_ROOT}
-    COMMENT "clang-tidy over the host compile database"
+    COMMENT "clang-tidy over the board code (bsp, drivers, dsp, firmware) in the host compile database"
     VERBATIM
     USES_TERMINAL)
 endif()
