@@ -50,6 +50,8 @@ bool to_message(const fp::Frame& frame, Message& out) {
 
 Capture decode_capture(const std::uint8_t* bytes, std::size_t length) {
   Capture capture;
+  // Most frames are 32-byte samples: one allocation for the whole capture.
+  capture.messages.reserve(length / fp::kSampleWireBytes + 1);
   fp::FrameDecoder decoder(fp::kUnitToHostTypes);
   std::size_t frame_begin = 0;
   bool have_sequence = false;
