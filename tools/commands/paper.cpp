@@ -731,14 +731,16 @@ int run(const Options& o) {
           std::string("method ") + kMethods[m] + " at " + fmt(kCircleFrequenciesHz[s]) + " Hz";
       if (m == 2) {
         check(circle_notes, what, ours, MeanSd{kPaperCircle[m][s], paper_band.sd},
-              "method C keeps only about the DC gain of the slow motion and of the GM noise, so its RMSE is close "
-              "to the 0.21 m of an estimate of 0 at low frequency and falls towards the white floor as the motion "
-              "frequency rises past the filter's pole; the paper's C stays at 0.18-0.20 m at all four.");
+              "ours is above the 0.21 m an estimate of 0 scores: the whitening filter passes only about its DC gain "
+              "(~0.22) of the slow motion, so most of the sinusoid stays as error, and on top of it the white noise "
+              "it passes at unity gain; the paper's C, at 0.18-0.20 m, barely beats 0 either. Why the paper's is "
+              "lower was not established.");
       } else {
         check(circle_notes, what, ours, MeanSd{kPaperCircle[m][s], paper_band.sd},
-              "our error is the simulated sensor noise alone (the same at every frequency); the simulation has no "
-              "motion-related pressure disturbance (air moved by the rod at the port, dynamic pressure), which is "
-              "the likeliest source of the paper's extra error.");
+              "ours is higher than the paper's: at low frequency it is about the simulated noise's total SD (the "
+              "simulator's 0.47 m white noise at 50 Hz, halved by B's average), and at 1.5 Hz it rises further, "
+              "more likely from the lag and attenuation of the processing than from the noise; a smaller white "
+              "noise on the paper's rig would explain the rest. Not checked further.");
       }
     }
     md << " | " << fmt(circle_all[m].rmse_m) << " |\n";
