@@ -1,5 +1,7 @@
 #include "tools/can/can_samples_csv.hpp"
 
+#include "firmware/sample_flags.hpp"
+
 namespace wimu::tools::can {
 
 CanSamplesCsv::CanSamplesCsv(const std::string& path) : writer_(path) {
@@ -12,18 +14,24 @@ void CanSamplesCsv::write(const CanSampleRow& row) {
   const fw::can::CanSample& s = row.sample;
   static const char* const kMethods[] = {"A", "B", "C"};
   const auto method = static_cast<unsigned>(s.method);
-  writer_.cell_empty()
-      .cell(row.t_s(), 2)
-      .cell_integer(s.oss)
-      .cell_empty()
-      .cell_empty()
-      .cell(static_cast<double>(s.temperature_dc) / 10.0, 1)
-      .cell_integer(s.pressure_pa)
-      // Q16.16 has a 15.3 um step: 6 decimals keep every value distinct and exact to 0.5 um.
-      .cell(static_cast<double>(s.altitude_q16_m) / 65536.0, 6)
-      .cell(static_cast<double>(s.relative_q16_m) / 65536.0, 6)
-      .cell_text(method < 3 ? kMethods[method] : "?")
-      .cell_integer(s.flags);
+  // The UART samples CSV's rule: no number is written that is not valid.
+  const bool no_data = (s.flags & fw::sample_flags::kNoData) != 0;
+  const bool relative_valid = !no_data && (s.flags & fw::sample_flags::kRelativeNotValid) == 0;
+  writer_.cell_empty().cell(row.t_s(), 2).cell_integer(s.oss).cell_empty().cell_empty();
+  if (no_data) {
+    writer_.cell_empty().cell_empty().cell_empty();
+  } else {
+    // Q16.16 has a 15.3 um step: 6 decimals keep every value distinct and exact to 0.5 um.
+    writer_.cell(static_cast<double>(s.temperature_dc) / 10.0, 1)
+        .cell_integer(s.pressure_pa)
+        .cell(static_cast<double>(s.altitude_q16_m) / 65536.0, 6);
+  }
+  if (relative_valid) {
+    writer_.cell(static_cast<double>(s.relative_q16_m) / 65536.0, 6);
+  } else {
+    writer_.cell_empty();
+  }
+  writer_.cell_text(method < 3 ? kMethods[method] : "?").cell_integer(s.flags);
   writer_.end_row();
 }
 

@@ -44,7 +44,9 @@ def main():
                 problems.append(f"UART CSV has no column {col}")
                 continue
             a, b = c[col].strip(), u[col].strip()
-            if col == "method":
+            if a == "" or b == "":
+                same = a == b  # both CSVs leave a value empty exactly when it is not valid
+            elif col == "method":
                 same = a.upper() == b.upper() or {a, b} in ({"A", "0"}, {"B", "1"}, {"C", "2"})
             else:
                 tol = 0.5 * 10 ** -min(decimals(a), decimals(b)) + 1e-9

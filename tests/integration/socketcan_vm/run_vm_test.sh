@@ -133,7 +133,8 @@ cansend vcan0 190#780080FEFF010C0A
 cansend vcan0 290#7800407B00CD8B01
 cansend vcan0 390#787856341285FF00
 wait $dump || bad "can-dump after cansend: $(cat /tmp/cansend.err)"
-grep -qx ',6108397.92,2,,,-12.3,101325,123.250000,-1.500000,C,3073' /tmp/cansend.csv ||
+# Flags 3073 include kRelativeNotValid: relative_m (-1.5 m on the wire) is written empty.
+grep -qx ',6108397.92,2,,,-12.3,101325,123.250000,,C,3073' /tmp/cansend.csv ||
   bad "cansend frames decoded as: $(tail -n 1 /tmp/cansend.csv)"
 echo "VM-CHECK cansend: $(tail -n 1 /tmp/cansend.csv)"
 

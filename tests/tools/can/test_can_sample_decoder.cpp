@@ -134,5 +134,27 @@ TEST(CanSamplesCsv, ColumnsOfTheFileContractWithTheValuesCanCarries) {
   std::remove(path.c_str());
 }
 
+TEST(CanSamplesCsv, NoNumberIsWrittenThatIsNotValid) {
+  const std::string path = ::testing::TempDir() + "/wimu_can_samples_flagged.csv";
+  {
+    CanSamplesCsv csv(path);
+    CanSampleRow row;
+    row.sample.sample_index = 2;
+    row.sample.pressure_pa = 101325;
+    row.sample.altitude_q16_m = 65536;
+    row.sample.relative_q16_m = 65536;
+    row.sample.flags = 0x8401;  // bus error, no data, relative not valid
+    csv.write(row);
+    row.sample.sample_index = 3;
+    row.sample.flags = 0x0400;  // data, but the bias is not captured yet
+    csv.write(row);
+    csv.close();
+  }
+  const std::string text = read_all(path);
+  EXPECT_NE(text.find(",0.04,0,,,,,,,B,33793\n"), std::string::npos) << text;
+  EXPECT_NE(text.find(",0.06,0,,,0.0,101325,1.000000,,B,1024\n"), std::string::npos) << text;
+  std::remove(path.c_str());
+}
+
 }  // namespace
 }  // namespace wimu::tools::can
