@@ -8,11 +8,12 @@
 namespace wimu::tools::identify {
 namespace {
 
-// Exactly the arguments the format names, so the compiler and cppcheck can check each call.
+// Exactly the arguments the format names, so cppcheck can check each call; every format here
+// takes %f conversions, so each argument (counts included) is passed as a double.
 template <typename... Args>
 std::string format(const char* fmt, Args... args) {
   char buffer[256];
-  std::snprintf(buffer, sizeof buffer, fmt, args...);
+  std::snprintf(buffer, sizeof buffer, fmt, static_cast<double>(args)...);
   return buffer;
 }
 
