@@ -15,6 +15,7 @@
 #include "tools/identify/allan.hpp"
 #include "tools/identify/input_loader.hpp"
 #include "tools/identify/preprocess.hpp"
+#include "tools/plot/allan_figure.hpp"
 #include "tools/plot/plot.hpp"
 
 namespace {
@@ -55,21 +56,7 @@ int run(const Options& o) {
     w.close();
   }
   if (!o.plot.empty()) {
-    plot::Figure f;
-    f.title = "Overlapping Allan deviation: " + o.input;
-    f.x_label = "averaging time tau [s]";
-    f.y_label = "Allan deviation [m]";
-    f.log_x = f.log_y = true;
-    plot::Series m{"measured", {}, {}, "linespoints"};
-    plot::Series white{"white noise only (slope -1/2)", {}, {}, "lines"};
-    for (const auto& p : points) {
-      m.x.push_back(p.tau_s);
-      m.y.push_back(p.adev_m);
-      white.x.push_back(p.tau_s);
-      white.y.push_back(points.front().adev_m * std::sqrt(points.front().tau_s / p.tau_s));
-    }
-    f.series = {m, white};
-    plot::write_png(f, o.plot);
+    plot::write_png(plot::allan_figure(points, "Overlapping Allan deviation: " + o.input), o.plot);
   }
   return 0;
 }

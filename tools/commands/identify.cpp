@@ -16,6 +16,7 @@
 #include "tools/identify/identification.hpp"
 #include "tools/identify/input_loader.hpp"
 #include "tools/identify/model_json.hpp"
+#include "tools/plot/allan_figure.hpp"
 #include "tools/plot/plot.hpp"
 
 namespace {
@@ -109,21 +110,8 @@ void plots(const std::string& prefix, const Preprocessed& p, const IdentifyResul
   plot::write_png(spectrum, prefix + "-spectrum.png");
 
   auto adev = overlapping_allan(raw, 1.0 / p.working_rate_hz);
-  plot::Figure allan;
-  allan.title = "Overlapping Allan deviation of the static recording";
-  allan.x_label = "averaging time tau [s]";
-  allan.y_label = "Allan deviation [m]";
-  allan.log_x = allan.log_y = true;
-  plot::Series a{"measured", {}, {}, "linespoints"};
-  plot::Series white{"white noise only (slope -1/2)", {}, {}, "lines"};
-  for (const auto& pt : adev) {
-    a.x.push_back(pt.tau_s);
-    a.y.push_back(pt.adev_m);
-    white.x.push_back(pt.tau_s);
-    white.y.push_back(adev.front().adev_m * std::sqrt(adev.front().tau_s / pt.tau_s));
-  }
-  allan.series = {a, white};
-  plot::write_png(allan, prefix + "-allan.png");
+  plot::write_png(plot::allan_figure(adev, "Overlapping Allan deviation of the static recording"),
+                  prefix + "-allan.png");
   std::printf("plots: %s-spectrum.png %s-allan.png\n", prefix.c_str(), prefix.c_str());
 }
 
