@@ -5,6 +5,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "tools/capture/info_check.hpp"
 #include "tools/cli/command_registry.hpp"
 
 namespace wimu::tools::capture {
@@ -13,37 +14,57 @@ namespace fp = fw::protocol;
 
 namespace {
 
-// Unpacks a good frame's payload into its message; false when the payload is refused.
-bool to_message(const fp::Frame& frame, Message& out) {
+// Unpacks a good frame's payload into its message; empty when accepted, else why it was refused.
+std::string to_message(const fp::Frame& frame, Message& out) {
+  const std::string refused_by_unpack = "its payload does not unpack (a reserved bit, an "
+                                        "enumeration out of range, or a wrong length)";
   switch (frame.type) {
     case fp::MessageType::sample: {
       fp::SampleMessage m;
-      if (!fp::unpack(frame.payload, frame.payload_length, m)) return false;
+      if (!fp::unpack(frame.payload, frame.payload_length, m)) return refused_by_unpack;
       out = m;
-      return true;
+      return {};
     }
     case fp::MessageType::info: {
       fp::InfoMessage m;
-      if (!fp::unpack(frame.payload, frame.payload_length, m)) return false;
+      if (!fp::unpack(frame.payload, frame.payload_length, m)) return refused_by_unpack;
+      std::string refusal = info_refusal(m);
+      if (!refusal.empty()) return refusal;
       out = m;
-      return true;
+      return {};
     }
     case fp::MessageType::event: {
       fp::EventMessage m;
-      if (!fp::unpack(frame.payload, frame.payload_length, m)) return false;
+      if (!fp::unpack(frame.payload, frame.payload_length, m)) return refused_by_unpack;
       out = m;
-      return true;
+      return {};
     }
     case fp::MessageType::reply: {
       fp::ReplyMessage m;
-      if (!fp::unpack(frame.payload, frame.payload_length, m)) return false;
+      if (!fp::unpack(frame.payload, frame.payload_length, m)) return refused_by_unpack;
       out = m;
-      return true;
+      return {};
     }
     case fp::MessageType::command:
       break;  // not accepted by the decoder in a capture of the unit's output
   }
-  return false;
+  return "a command frame in the unit's output";
+}
+
+const char* type_name(fp::MessageType type) {
+  switch (type) {
+    case fp::MessageType::sample:
+      return "sample";
+    case fp::MessageType::info:
+      return "info";
+    case fp::MessageType::event:
+      return "event";
+    case fp::MessageType::reply:
+      return "reply";
+    case fp::MessageType::command:
+      return "command";
+  }
+  return "unknown";
 }
 
 }  // namespace
@@ -76,7 +97,8 @@ Capture decode_capture(const std::uint8_t* bytes, std::size_t length) {
       have_sequence = true;
       next_sequence = static_cast<std::uint16_t>(frame.sequence + 1u);
       DecodedMessage decoded;
-      if (to_message(frame, decoded.message)) {
+      std::string refusal = to_message(frame, decoded.message);
+      if (refusal.empty()) {
         decoded.begin_offset = frame_begin;
         decoded.end_offset = i;
         decoded.sequence = frame.sequence;
@@ -92,6 +114,8 @@ Capture decode_capture(const std::uint8_t* bytes, std::size_t length) {
         capture.messages.push_back(std::move(decoded));
       } else {
         ++capture.stats.payload_errors;
+        capture.refused.push_back(
+            RefusedPayload{frame_begin, frame.sequence, frame.type, std::move(refusal)});
       }
     }
     frame_begin = i + 1;
@@ -152,6 +176,25 @@ std::string describe(const CaptureStats& s) {
   if (s.payload_errors != 0) out << "; " << s.payload_errors << " invalid payloads";
   if (s.trailing_bytes != 0) out << "; " << s.trailing_bytes << " trailing bytes";
   return out.str();
+}
+
+std::string describe(const RefusedPayload& refused) {
+  return "byte " + std::to_string(refused.begin_offset) + ": " + type_name(refused.type) +
+         " frame (sequence " + std::to_string(refused.sequence) + ") skipped: " + refused.reason;
+}
+
+std::string describe(const Capture& capture) {
+  std::string text = describe(capture.stats);
+  // The first few are enough to find the frames; the count above has them all.
+  constexpr std::size_t kListed = 3;
+  for (std::size_t i = 0; i < capture.refused.size() && i < kListed; ++i) {
+    text += (i == 0 ? " (" : "; ") + describe(capture.refused[i]);
+  }
+  if (capture.refused.size() > kListed) {
+    text += "; " + std::to_string(capture.refused.size() - kListed) + " more";
+  }
+  if (!capture.refused.empty()) text += ")";
+  return text;
 }
 
 const fp::InfoMessage* latest_calibrated_info(const Capture& capture) {

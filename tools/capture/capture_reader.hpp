@@ -28,9 +28,21 @@ struct DecodedMessage {
   Message message;
 };
 
+// A frame that passed the CRC but whose content no unit sends: skipped, with where and why.
+struct RefusedPayload {
+  std::size_t begin_offset = 0;  // file offset of the frame's first byte
+  std::uint16_t sequence = 0;
+  fw::protocol::MessageType type = fw::protocol::MessageType::sample;
+  std::string reason;  // "sample_rate_hz is 0"
+};
+
 struct CaptureStats {
   fw::protocol::DecoderStats decoder{};
-  std::uint32_t payload_errors = 0;    // frames with a good CRC whose payload unpack() refused
+  // Frames with a good CRC whose payload was refused: by unpack(), or an info frame whose
+  // values no unit sends (a rate of 0, a setting out of its range, a calibration claimed valid
+  // with a word a good EEPROM read never gives), which would otherwise reach the host's
+  // arithmetic as a divisor of 0 or a pipeline it cannot configure.
+  std::uint32_t payload_errors = 0;
   // Frames missing between consecutive good frames (forward gaps of the 16-bit sequence
   // number below 32768; a larger jump is a discontinuity, e.g. the unit restarted).
   std::uint64_t frames_lost = 0;
@@ -51,6 +63,7 @@ struct CaptureStats {
 struct Capture {
   std::vector<DecodedMessage> messages;
   CaptureStats stats;
+  std::vector<RefusedPayload> refused;  // one per payload error, in stream order
 };
 
 // Decodes a whole byte stream.
@@ -63,6 +76,10 @@ struct Capture {
 // One line for stderr, e.g. "12345 frames (12000 samples, 247 info, 98 events, 0 replies);
 // lost 3 frames; rejected 2 (bad crc 1, bad cobs 1), 61 bytes discarded".
 [[nodiscard]] std::string describe(const CaptureStats& stats);
+// The same, followed by the offset and reason of the first refused payloads.
+[[nodiscard]] std::string describe(const Capture& capture);
+// "byte 1234: info frame (sequence 7) skipped: sample_rate_hz is 0"
+[[nodiscard]] std::string describe(const RefusedPayload& refused);
 
 // The newest info message with a valid calibration, or nullptr.
 [[nodiscard]] const fw::protocol::InfoMessage* latest_calibrated_info(const Capture& capture);
