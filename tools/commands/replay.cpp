@@ -1,9 +1,11 @@
 // `wimu replay INPUT [--method A|B|C] [--ma M] [--filter FILTER.json] [--p0-pa P]
-//               [--out SAMPLES.csv] [--verify]`
+//               [--out SAMPLES.csv] [--verify [--allow-unchecked]]`
 // Runs the firmware's driver maths and DSP (the unit's own sample pipeline) on a capture, a
 // raw CSV or a pressure CSV, and writes the samples CSV. On a capture, --verify recomputes
 // every sample from its raw UT/UP and compares it with what the unit sent: it prints
-// "N samples, M mismatches" and fails on any mismatch.
+// "N samples, M mismatches" (N the samples compared) and then how many were fully
+// recomputed, partly checked and not checkable, and why (tools/replay/verify_tally.hpp). It
+// fails on any mismatch, and on any sample not fully recomputed unless --allow-unchecked.
 //
 // Input rates: the pipeline runs once per input row, whatever the spacing of t_s (the moving
 // average length is in samples); t_s is carried through unchanged. Gaps are not filled.
@@ -32,6 +34,7 @@ struct Options {
   std::optional<std::int32_t> p0_pa;
   std::string out;
   bool verify = false;
+  bool allow_unchecked = false;
 };
 
 void write_samples(const replay::ReplayResult& result, const std::string& path) {
@@ -80,18 +83,36 @@ int run(const Options& opt) {
   if (!opt.out.empty()) {
     write_samples(result, opt.out);
   }
+  for (const capture::RefusedPayload& refused : result.refused) {
+    std::fprintf(stderr, "%s: %s\n", opt.input.c_str(), capture::describe(refused).c_str());
+  }
   if (opt.verify) {
     for (const replay::Mismatch& m : result.first_mismatches) {
       std::fprintf(stderr, "sample %u: %s\n", m.sample_index, m.detail.c_str());
     }
-    if (result.relative_unverifiable > 0) {
-      std::fprintf(stderr,
-                   "note: %zu samples follow a lost sample; their relative_m cannot be rebuilt "
-                   "and was not compared\n",
-                   result.relative_unverifiable);
+    for (const std::string& line : replay::summary_lines(result.tally)) {
+      std::printf("%s\n", line.c_str());
     }
-    std::printf("%zu samples, %zu mismatches\n", result.compared, result.mismatches);
-    return result.mismatches == 0 && result.compared > 0 ? 0 : 1;
+    const replay::VerifyTally& t = result.tally;
+    if (t.mismatches != 0) return 1;
+    if (t.compared() == 0) {
+      std::fprintf(stderr, "%s: no sample could be checked\n", opt.input.c_str());
+      return 1;
+    }
+    if (t.full != t.samples && !opt.allow_unchecked) {
+      std::fprintf(stderr,
+                   "%s: %zu of %zu samples were not fully recomputed (see above); "
+                   "--allow-unchecked accepts that\n",
+                   opt.input.c_str(), t.samples - t.full, t.samples);
+      return 1;
+    }
+    return 0;
+  }
+  if (result.not_recomputed > 0) {
+    std::fprintf(stderr,
+                 "%s: %zu samples could not be recomputed (no info frame with a calibration "
+                 "before them); written with the NoData flag and no values\n",
+                 opt.input.c_str(), result.not_recomputed);
   }
   if (opt.out.empty()) {
     write_samples(result, "-");
@@ -115,7 +136,12 @@ WIMU_COMMAND(replay, "Run the firmware's driver maths and DSP on a capture, raw 
                cmd.add_option("--p0-pa", opt->p0_pa, "reference pressure for the ISA altitude")
                    ->check(CLI::Range(90000, 110000));
                cmd.add_option("--out", opt->out, "samples CSV to write (- for stdout)");
-               cmd.add_flag("--verify", opt->verify,
-                            "compare every recomputed sample with what the unit sent");
+               auto* verify = cmd.add_flag(
+                   "--verify", opt->verify,
+                   "compare every recomputed sample with what the unit sent");
+               cmd.add_flag("--allow-unchecked", opt->allow_unchecked,
+                            "with --verify: succeed although some samples could only be partly "
+                            "checked or not at all (they are still counted and reported)")
+                   ->needs(verify);
                return [opt] { return run(*opt); };
              });

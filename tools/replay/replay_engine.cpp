@@ -12,6 +12,7 @@
 #include "firmware/sample_flags.hpp"
 #include "tools/cli/command_registry.hpp"
 #include "tools/csv/csv_table.hpp"
+#include "tools/replay/chain_resync.hpp"
 
 namespace wimu::tools::replay {
 
@@ -44,7 +45,10 @@ void configure_or_throw(fw::SamplePipeline& pipeline, const fw::PipelineConfig& 
   }
 }
 
-void compare(const protocol::SampleMessage& unit, const protocol::SampleMessage& replayed,
+// Compares what the unit sent with the recomputation; with `relative_known` false relative_m
+// and the kRelativeNotValid bit are left out (the caller counts the sample as partly checked).
+// True when every compared field is equal.
+bool compare(const protocol::SampleMessage& unit, const protocol::SampleMessage& replayed,
              bool relative_known, ReplayResult& result) {
   std::ostringstream diff;
   auto field = [&](const char* name, long long u, long long r) {
@@ -62,17 +66,232 @@ void compare(const protocol::SampleMessage& unit, const protocol::SampleMessage&
     field("relative_q16_m", unit.relative_q16_m, replayed.relative_q16_m);
   } else {
     flag_mask = static_cast<std::uint16_t>(~flags::kRelativeNotValid);
-    ++result.relative_unverifiable;
   }
   field("flags", unit.flags & flag_mask, replayed.flags & flag_mask);
-  ++result.compared;
-  if (diff.tellp() > 0) {
-    ++result.mismatches;
-    if (result.first_mismatches.size() < 20) {
-      result.first_mismatches.push_back(Mismatch{unit.sample_index, diff.str()});
+  if (diff.tellp() == 0) {
+    return true;
+  }
+  ++result.tally.mismatches;
+  if (result.first_mismatches.size() < 20) {
+    result.first_mismatches.push_back(Mismatch{unit.sample_index, diff.str()});
+  }
+  return false;
+}
+
+bool same_reset(const fw::ResetReport& a, const fw::ResetReport& b) {
+  return a.cause == b.cause && a.fault_pc == b.fault_pc && a.fault_lr == b.fault_lr &&
+         a.fault_cfsr == b.fault_cfsr;
+}
+
+// A sample the replay cannot recompute: its raw half and the bits the unit measured, no
+// value (kNoData), so no number of the unit's is passed off as the replay's.
+protocol::SampleMessage not_recomputed(const protocol::SampleMessage& sent) {
+  protocol::SampleMessage out;
+  out.sample_index = sent.sample_index;
+  out.ut = sent.ut;
+  out.up = sent.up;
+  out.oss = sent.oss;
+  out.method = sent.method;
+  out.flags = static_cast<std::uint16_t>((sent.flags & (kDriverInputBits | kApplicationBits)) |
+                                         flags::kNoData | flags::kRelativeNotValid);
+  return out;
+}
+
+// What the replay knows of one run of the unit (from its start, or from the capture's start
+// when that was later); a restart begins a new one.
+struct UnitRun {
+  bool settings_known = false;  // an info frame of this run was received
+  bool calibrated = false;      // the latest info frame of this run carried a calibration
+  drivers::Bmp085Calibration calibration{};
+  std::optional<fw::ResetReport> reset;     // from this run's info frames
+  std::optional<std::uint32_t> next_index;  // the sample index expected next
+  // The pipeline's method chain holds what the unit's holds (every input since its reset
+  // went through both); when false the relative altitude comes from `resync` or is unknown.
+  bool chain_known = false;
+  bool resyncing = false;
+  bool loss_since_info = true;  // frames lost since this run's last info frame (or none yet)
+};
+
+class CaptureReplay {
+ public:
+  CaptureReplay(const ReplayOverrides& overrides, bool verify, ReplayResult& result)
+      : overrides_(overrides), verify_(verify), result_(result) {
+    begin_run();
+  }
+
+  void frame_lost() {
+    ++result_.tally.losses;
+    run_.loss_since_info = true;
+    if (run_.settings_known) {
+      start_resync();
     }
   }
-}
+
+  void on_info(const protocol::InfoMessage& info) {
+    const bool index_back = run_.next_index && info.sample_index < *run_.next_index;
+    const bool new_reset = run_.reset && !same_reset(*run_.reset, info.reset);
+    if (index_back || new_reset) {
+      restart();
+    }
+    run_.reset = info.reset;
+    result_.sample_rate_hz = info.sample_rate_hz;
+    if (info.calibration_valid) {
+      const auto cal = drivers::calibration_from_words(info.calibration_words);
+      std::uint16_t a[drivers::kCalibrationWords];
+      std::uint16_t b[drivers::kCalibrationWords];
+      drivers::calibration_to_words(cal, a);
+      drivers::calibration_to_words(run_.calibration, b);
+      if (!run_.calibrated || !std::equal(std::begin(a), std::end(a), std::begin(b))) {
+        run_.calibration = cal;
+        pipeline_.set_calibration(cal);
+      }
+      run_.calibrated = true;
+      result_.info = info;
+    } else {
+      // The unit says it has no calibrated sensor now; the next one it reads is announced
+      // by an info frame before the first sample computed with it.
+      run_.calibrated = false;
+    }
+    const fw::PipelineConfig next = pipeline_config_for(info.settings, overrides_);
+    if (!run_.settings_known) {
+      configure(next);
+      run_.settings_known = true;
+      // The start info (index 0, before any sample of the run) is where the unit's chain
+      // starts empty; any later first info finds a chain already running.
+      if (info.sample_index == 0 && !run_.next_index) {
+        run_.chain_known = true;
+        run_.next_index = 0;
+      } else {
+        start_resync();
+      }
+    } else if (!same_config(next, current_)) {
+      configure(next);
+      // The unit reset its chain where it changed the settings: here, if no frame was lost
+      // since the previous info frame (every change is announced by one), else somewhere in
+      // the gap.
+      if (!run_.loss_since_info) {
+        run_.chain_known = true;
+        run_.resyncing = false;
+      } else {
+        start_resync();
+      }
+    }
+    run_.loss_since_info = false;
+  }
+
+  void on_rezero() {
+    pipeline_.rezero();
+    if (run_.resyncing) {
+      resync_.rezero();
+    }
+  }
+
+  void on_sample(const protocol::SampleMessage& sent, bool frame_loss_noted) {
+    ++result_.tally.samples;
+    if (run_.next_index && sent.sample_index < *run_.next_index) {
+      restart();
+    } else if (run_.next_index && sent.sample_index > *run_.next_index && !frame_loss_noted) {
+      frame_lost();  // samples missing although the frame sequence shows no gap
+    }
+    run_.next_index = sent.sample_index + 1u;
+
+    protocol::SampleMessage out;
+    if (!run_.settings_known) {
+      out = not_recomputed(sent);
+      unchecked(UncheckedReason::no_info);
+    } else if ((sent.flags & flags::kSensorNotReady) != 0) {
+      // The unit had no calibrated sensor: it computed nothing, and neither does the replay.
+      out = sent;
+      unchecked(UncheckedReason::sensor_not_ready);
+    } else if (!run_.calibrated) {
+      out = not_recomputed(sent);
+      unchecked(UncheckedReason::no_calibration);
+    } else {
+      fw::RawSample raw;
+      raw.ut = sent.ut;
+      raw.up = sent.up;
+      raw.oss = sent.oss;
+      raw.health = static_cast<std::uint16_t>(sent.flags & kDriverInputBits);
+      fw::SampleRecord record = pipeline_.process(sent.sample_index, raw);
+      record.flags |= static_cast<std::uint16_t>(sent.flags & kApplicationBits);
+      out = fw::to_message(record);
+      check(sent, out);
+    }
+    ReplayedSample replayed;
+    replayed.sample = out;
+    replayed.t_s = static_cast<double>(out.sample_index) / result_.sample_rate_hz;
+    result_.samples.push_back(replayed);
+  }
+
+ private:
+  void check(const protocol::SampleMessage& sent, const protocol::SampleMessage& out) {
+    // A sample without a reading never reaches the chain: its relative half (0, not valid)
+    // is known whatever the chain's state.
+    const bool in_chain = (out.flags & flags::kNoData) == 0;
+    if (!in_chain || run_.chain_known) {
+      if (verify_) compare(sent, out, true, result_);
+      if (verify_) ++result_.tally.full;
+      return;
+    }
+    const ChainResync::Step step =
+        resync_.push(out.altitude_q16_m, sent.relative_q16_m,
+                     (sent.flags & flags::kRelativeNotValid) == 0);
+    if (!verify_) return;
+    if (step.comparable) {
+      protocol::SampleMessage expected = out;
+      expected.relative_q16_m = step.relative_q16_m;
+      const unsigned others = out.flags & ~static_cast<unsigned>(flags::kRelativeNotValid);
+      expected.flags = static_cast<std::uint16_t>(
+          others | (step.relative_valid ? 0u : static_cast<unsigned>(flags::kRelativeNotValid)));
+      compare(sent, expected, true, result_);
+      ++result_.tally.full;
+    } else {
+      compare(sent, out, false, result_);
+      result_.tally.add(step.reason);
+    }
+  }
+
+  void unchecked(UncheckedReason reason) {
+    if (reason != UncheckedReason::sensor_not_ready) ++result_.not_recomputed;
+    if (verify_) result_.tally.add(reason);
+  }
+
+  void configure(const fw::PipelineConfig& config) {
+    // The capture reader refuses info frames with settings the unit would not accept and the
+    // command line checks the overrides, so a refusal here is a broken invariant.
+    if (!pipeline_.configure(config)) {
+      throw Error("internal error: the replay pipeline refused a configuration the unit "
+                  "accepted");
+    }
+    current_ = config;
+  }
+
+  void start_resync() {
+    run_.chain_known = false;
+    run_.resyncing = true;
+    resync_.start(current_.chain);
+  }
+
+  void begin_run() {
+    run_ = UnitRun{};
+    pipeline_ = fw::SamplePipeline{};
+    configure_or_throw(pipeline_, pipeline_config_for(fw::settings::Settings{}, overrides_));
+    current_ = pipeline_.config();
+  }
+
+  void restart() {
+    ++result_.tally.restarts;
+    begin_run();
+  }
+
+  const ReplayOverrides& overrides_;
+  bool verify_;
+  ReplayResult& result_;
+  UnitRun run_;
+  fw::SamplePipeline pipeline_;
+  fw::PipelineConfig current_{};
+  ChainResync resync_;
+};
 
 }  // namespace
 
@@ -94,75 +313,28 @@ ReplayResult replay_capture(const capture::Capture& capture, const ReplayOverrid
   }
   ReplayResult result;
   result.input_kind = "capture";
-  fw::SamplePipeline pipeline;
-  fw::PipelineConfig current = pipeline_config_for(fw::settings::Settings{}, overrides);
-  configure_or_throw(pipeline, current);
-  bool calibrated = false;
-  drivers::Bmp085Calibration calibration{};
-  std::optional<std::uint32_t> last_index;
-  bool chain_known = true;  // false after a lost sample, until the chain is reset
-
+  result.refused = capture.refused;
+  CaptureReplay replay(overrides, verify, result);
+  std::optional<std::uint16_t> previous_sequence;
   for (const capture::DecodedMessage& decoded : capture.messages) {
-    if (const auto* info = std::get_if<protocol::InfoMessage>(&decoded.message)) {
-      result.sample_rate_hz = info->sample_rate_hz;
-      if (info->calibration_valid) {
-        const auto cal = drivers::calibration_from_words(info->calibration_words);
-        std::uint16_t a[drivers::kCalibrationWords];
-        std::uint16_t b[drivers::kCalibrationWords];
-        drivers::calibration_to_words(cal, a);
-        drivers::calibration_to_words(calibration, b);
-        if (!calibrated || !std::equal(std::begin(a), std::end(a), std::begin(b))) {
-          calibration = cal;
-          pipeline.set_calibration(calibration);
-          calibrated = true;
-        }
-        result.info = *info;
-      }
-      const fw::PipelineConfig next = pipeline_config_for(info->settings, overrides);
-      if (!same_config(next, current)) {
-        configure_or_throw(pipeline, next);
-        current = next;
-        chain_known = true;  // the unit reset its chain here too
-      }
-      continue;
+    // Any frame missing from the sequence (lost on the link, or refused by the reader) may
+    // have carried a sample, a re-zero reply or a settings change.
+    const bool lost = previous_sequence &&
+                      decoded.sequence != static_cast<std::uint16_t>(*previous_sequence + 1u);
+    previous_sequence = decoded.sequence;
+    if (lost) {
+      replay.frame_lost();
     }
-    if (const auto* reply = std::get_if<protocol::ReplyMessage>(&decoded.message)) {
+    if (const auto* info = std::get_if<protocol::InfoMessage>(&decoded.message)) {
+      replay.on_info(*info);
+    } else if (const auto* reply = std::get_if<protocol::ReplyMessage>(&decoded.message)) {
       if (reply->command_id == static_cast<std::uint8_t>(protocol::CommandId::rezero) &&
           reply->status == protocol::ReplyStatus::ok) {
-        pipeline.rezero();
+        replay.on_rezero();
       }
-      continue;
+    } else if (const auto* sent = std::get_if<protocol::SampleMessage>(&decoded.message)) {
+      replay.on_sample(*sent, lost);
     }
-    const auto* sent = std::get_if<protocol::SampleMessage>(&decoded.message);
-    if (sent == nullptr) {
-      continue;
-    }
-    if (last_index && sent->sample_index != *last_index + 1) {
-      chain_known = false;  // a sample the chain should have seen is missing
-    }
-    last_index = sent->sample_index;
-
-    protocol::SampleMessage out;
-    if ((sent->flags & flags::kSensorNotReady) != 0 || !calibrated) {
-      // The unit had no calibrated sensor: it computed nothing, and neither does the replay.
-      out = *sent;
-    } else {
-      fw::RawSample raw;
-      raw.ut = sent->ut;
-      raw.up = sent->up;
-      raw.oss = sent->oss;
-      raw.health = static_cast<std::uint16_t>(sent->flags & kDriverInputBits);
-      fw::SampleRecord record = pipeline.process(sent->sample_index, raw);
-      record.flags |= static_cast<std::uint16_t>(sent->flags & kApplicationBits);
-      out = fw::to_message(record);
-    }
-    if (verify) {
-      compare(*sent, out, chain_known, result);
-    }
-    ReplayedSample replayed;
-    replayed.sample = out;
-    replayed.t_s = static_cast<double>(out.sample_index) / result.sample_rate_hz;
-    result.samples.push_back(replayed);
   }
   return result;
 }

@@ -2,9 +2,13 @@
 // sample_pipeline.hpp: compensation, range check, ISA altitude, method chain, bias) on the PC.
 //
 // On a capture it follows the unit: the calibration and settings of each info frame, in stream
-// order, a re-zero where the unit acknowledged one, so the recomputed samples are what the unit
-// sent, bit for bit; verify() counts every field that differs. Options (method, MA length,
-// filter, p0) replace the unit's settings, to see what another configuration would have given.
+// order, a re-zero where the unit acknowledged one, a restart where the sample index goes back
+// or an info frame shows a new start, so the recomputed samples are what the unit sent, bit for
+// bit. With verify it compares every field it could recompute and counts, per sample, whether
+// it was fully recomputed, partly checked or not checkable and why (verify_tally.hpp); after
+// lost frames it re-synchronises the relative altitude from the stream (chain_resync.hpp).
+// Options (method, MA length, filter, p0) replace the unit's settings, to see what another
+// configuration would have given.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +21,7 @@
 #include "firmware/protocol/info_message.hpp"
 #include "firmware/protocol/sample_message.hpp"
 #include "tools/capture/capture_reader.hpp"
+#include "tools/replay/verify_tally.hpp"
 
 namespace wimu::tools::replay {
 
@@ -43,12 +48,14 @@ struct ReplayResult {
   std::vector<ReplayedSample> samples;
   std::optional<fw::protocol::InfoMessage> info;  // the last info with a calibration, if any
   std::uint16_t sample_rate_hz = 50;
+  std::string input_kind;  // "capture", "raw CSV", "pressure CSV"
+  // Capture samples with a reading the replay could not recompute (no calibration or settings
+  // known): written with kNoData, their values empty, never the unit's numbers as the replay's.
+  std::size_t not_recomputed = 0;
+  std::vector<capture::RefusedPayload> refused;  // frames of the capture skipped as invalid
   // verify only
-  std::size_t compared = 0;
-  std::size_t mismatches = 0;
-  std::size_t relative_unverifiable = 0;  // after a gap the chain state cannot be rebuilt
+  VerifyTally tally;
   std::vector<Mismatch> first_mismatches;  // at most 20
-  std::string input_kind;                  // "capture", "raw CSV", "pressure CSV"
 };
 
 // Replays a decoded capture. With `verify`, every recomputed sample is compared with the one

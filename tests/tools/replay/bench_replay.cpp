@@ -49,8 +49,8 @@ void BM_ReplayVerify(benchmark::State& state) {
   std::size_t samples = 0;
   for (auto _ : state) {
     const auto result = tools::replay::replay_capture(capture, {}, /*verify=*/true);
-    samples = result.compared;
-    if (result.mismatches != 0) state.SkipWithError("replay mismatch");
+    samples = result.tally.compared();
+    if (result.tally.mismatches != 0) state.SkipWithError("replay mismatch");
     benchmark::DoNotOptimize(result.samples.data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(samples));
@@ -63,7 +63,7 @@ void BM_DecodeAndReplay(benchmark::State& state) {
   for (auto _ : state) {
     const auto capture = tools::capture::decode_capture(bytes);
     const auto result = tools::replay::replay_capture(capture, {}, /*verify=*/true);
-    samples = result.compared;
+    samples = result.tally.compared();
     benchmark::DoNotOptimize(result.samples.data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(samples));

@@ -1,0 +1,87 @@
+#include "tools/replay/verify_tally.hpp"
+
+#include <numeric>
+
+namespace wimu::tools::replay {
+
+const char* describe(PartialReason reason) {
+  switch (reason) {
+    case PartialReason::chain_refilling:
+      return "after lost frames, until the moving-average window refilled";
+    case PartialReason::bias_unknown:
+      return "while the unit captured a bias whose start was lost";
+    case PartialReason::bias_resynchronised:
+      return "whose relative_m re-synchronised the bias";
+    case PartialReason::filter_state_lost:
+      return "after lost frames with method C (the whitening filter's state cannot be rebuilt "
+             "until the chain resets)";
+    case PartialReason::count:
+      break;
+  }
+  return "?";
+}
+
+const char* describe(UncheckedReason reason) {
+  switch (reason) {
+    case UncheckedReason::no_info:
+      return "before any info frame (calibration and settings unknown)";
+    case UncheckedReason::no_calibration:
+      return "without a valid calibration in force (no info frame carried one)";
+    case UncheckedReason::sensor_not_ready:
+      return "sensor not ready (the unit computed nothing)";
+    case UncheckedReason::count:
+      break;
+  }
+  return "?";
+}
+
+std::size_t VerifyTally::partial_total() const {
+  return std::accumulate(partial.begin(), partial.end(), std::size_t{0});
+}
+
+std::size_t VerifyTally::unchecked_total() const {
+  return std::accumulate(unchecked.begin(), unchecked.end(), std::size_t{0});
+}
+
+namespace {
+
+template <typename Reason, std::size_t N>
+std::string reasons(const std::array<std::size_t, N>& counts) {
+  std::string text;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (counts[i] == 0) continue;
+    text += (text.empty() ? "" : ", ") + std::to_string(counts[i]) + " " +
+            describe(static_cast<Reason>(i));
+  }
+  return text;
+}
+
+std::string plural(std::size_t n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+}  // namespace
+
+std::vector<std::string> summary_lines(const VerifyTally& t) {
+  std::vector<std::string> lines;
+  lines.push_back(std::to_string(t.compared()) + " samples, " + std::to_string(t.mismatches) +
+                  " mismatches");
+  lines.push_back(std::to_string(t.full) + " fully recomputed, " +
+                  std::to_string(t.partial_total()) + " partly checked, " +
+                  std::to_string(t.unchecked_total()) + " not checkable (of " +
+                  std::to_string(t.samples) + " samples in the capture)");
+  if (t.partial_total() != 0) {
+    lines.push_back("partly checked (all fields but relative_m): " +
+                    reasons<PartialReason>(t.partial));
+  }
+  if (t.unchecked_total() != 0) {
+    lines.push_back("not checkable: " + reasons<UncheckedReason>(t.unchecked));
+  }
+  if (t.losses != 0 || t.restarts != 0) {
+    lines.push_back("the capture has " + plural(t.losses, "place", "places") +
+                    " with lost frames and " + plural(t.restarts, "unit restart", "unit restarts"));
+  }
+  return lines;
+}
+
+}  // namespace wimu::tools::replay

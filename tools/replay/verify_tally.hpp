@@ -1,0 +1,74 @@
+// What `wimu replay --verify` could check, sample by sample, and why not where it could not.
+//
+// Every sample of the capture lands in exactly one class:
+//   fully recomputed  every field the unit computes (temperature, pressure, altitude, relative
+//                     altitude, method, flags) was recomputed from the raw UT/UP and compared;
+//   partly checked    the same except relative_m and its kRelativeNotValid bit, for a reason
+//                     below (the method chain's state is not known after lost frames);
+//   not checkable     nothing could be recomputed, for a reason below.
+// A value that could not be compared is never counted as a match.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace wimu::tools::replay {
+
+enum class PartialReason : std::size_t {
+  // Frames were lost (or the capture began after the unit's start): the moving-average window
+  // is refilling from the received samples.
+  chain_refilling,
+  // The window is full again but the unit's bias is not: it is capturing one (kRelativeNotValid
+  // on its samples) whose start is not in the capture.
+  bias_unknown,
+  // This sample's relative_m gave the unit's bias back (bias = recomputed filter output -
+  // relative_m), so it is the one sample whose relative_m is taken, not checked.
+  bias_resynchronised,
+  // Method C after lost frames: the whitening filter's state depends on every input since its
+  // reset, so only a chain reset in the capture (a settings change, a restart) gives it back.
+  filter_state_lost,
+  count
+};
+
+enum class UncheckedReason : std::size_t {
+  // No info frame since the capture began or the unit restarted: no calibration, no settings.
+  no_info,
+  // Settings known, but no info frame with a valid calibration is in force.
+  no_calibration,
+  // The unit had no calibrated sensor (kSensorNotReady): it computed nothing to recompute.
+  sensor_not_ready,
+  count
+};
+
+[[nodiscard]] const char* describe(PartialReason reason);
+[[nodiscard]] const char* describe(UncheckedReason reason);
+
+struct VerifyTally {
+  std::size_t samples = 0;     // sample frames in the capture
+  std::size_t full = 0;        // fully recomputed
+  std::array<std::size_t, static_cast<std::size_t>(PartialReason::count)> partial{};
+  std::array<std::size_t, static_cast<std::size_t>(UncheckedReason::count)> unchecked{};
+  std::size_t mismatches = 0;  // samples with at least one compared field different
+  std::size_t restarts = 0;    // unit restarts seen in the capture
+  std::size_t losses = 0;      // places where frames were missing
+
+  void add(PartialReason reason) { ++partial[static_cast<std::size_t>(reason)]; }
+  void add(UncheckedReason reason) { ++unchecked[static_cast<std::size_t>(reason)]; }
+  [[nodiscard]] std::size_t partial_total() const;
+  [[nodiscard]] std::size_t unchecked_total() const;
+  // Samples with at least one field compared: the N of "N samples, M mismatches".
+  [[nodiscard]] std::size_t compared() const { return full + partial_total(); }
+};
+
+// The summary on stdout. First line, the scripts' contract: "N samples, M mismatches" with N
+// the samples compared (fully or partly) and M those with a difference. Then always
+//   "F fully recomputed, P partly checked, U not checkable (of S samples in the capture)"
+// then, only when non-zero,
+//   "partly checked (all fields but relative_m): 40 <reason>, 1 <reason>"
+//   "not checkable: 500 <reason>"
+//   "the capture has 1 place with lost frames and 1 unit restart"
+[[nodiscard]] std::vector<std::string> summary_lines(const VerifyTally& tally);
+
+}  // namespace wimu::tools::replay
