@@ -8,8 +8,13 @@ foreach(scenario static stairs circle fall)
            COMMAND ${script} $<TARGET_FILE:wimu> ${work}/plain ${scenario} 30)
   add_test(NAME integration.replay_verify.${scenario}_faults
            COMMAND ${script} $<TARGET_FILE:wimu> ${work}/faults ${scenario} 20 --faults ${faults})
+  # The calibration fault and the disappearance leave samples the unit flagged "not ready".
+  set_tests_properties(integration.replay_verify.${scenario}_faults PROPERTIES
+                       ENVIRONMENT VERIFY_NOT_READY_ALLOWED=1)
   add_test(NAME integration.replay_verify.${scenario}_commands
            COMMAND ${script} $<TARGET_FILE:wimu> ${work}/commands ${scenario} 20
                    --commands ${CMAKE_CURRENT_SOURCE_DIR}/commands.txt)
 endforeach()
+add_test(NAME integration.replay_verify.unchecked_exit
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unchecked_exit.sh $<TARGET_FILE:wimu> ${work}/unchecked)
 set_property(DIRECTORY APPEND PROPERTY LABELS integration)
