@@ -55,7 +55,7 @@ int run(const Options& opt) {
                 " bytes (" + capture::describe(cap.stats) + ")");
   }
   const capture::SamplesCsvSummary summary = capture::write_samples_csv(cap, opt.out);
-  std::fprintf(stderr, "%s: %s\n", opt.input.c_str(), capture::describe(cap.stats).c_str());
+  std::fprintf(stderr, "%s: %s\n", opt.input.c_str(), capture::describe(cap).c_str());
   if (!summary.calibration_written) {
     std::fprintf(stderr, "%s: warning: no info frame with a valid calibration; the CSV has no "
                  "calibration comment and cannot be replayed as a raw CSV\n", opt.input.c_str());
