@@ -45,11 +45,13 @@ void configure_or_throw(fw::SamplePipeline& pipeline, const fw::PipelineConfig& 
   }
 }
 
-// Compares what the unit sent with the recomputation; with `relative_known` false relative_m
-// and the kRelativeNotValid bit are left out (the caller counts the sample as partly checked).
-// True when every compared field is equal.
+// Which fields a comparison covers (verify_tally.hpp says when each applies).
+enum class Fields { all, all_but_relative, calibration_only };
+
+// Compares what the unit sent with the recomputation, the fields `fields` covers. True when
+// every compared field is equal.
 bool compare(const protocol::SampleMessage& unit, const protocol::SampleMessage& replayed,
-             bool relative_known, ReplayResult& result) {
+             Fields fields, ReplayResult& result) {
   std::ostringstream diff;
   auto field = [&](const char* name, long long u, long long r) {
     if (u != r) diff << (diff.tellp() > 0 ? ", " : "") << name << ": unit " << u << " replay " << r;
@@ -57,15 +59,21 @@ bool compare(const protocol::SampleMessage& unit, const protocol::SampleMessage&
   field("ut", unit.ut, replayed.ut);
   field("up", unit.up, replayed.up);
   field("oss", unit.oss, replayed.oss);
-  field("method", static_cast<int>(unit.method), static_cast<int>(replayed.method));
   field("temperature_dc", unit.temperature_dc, replayed.temperature_dc);
   field("pressure_pa", unit.pressure_pa, replayed.pressure_pa);
-  field("altitude_q16_m", unit.altitude_q16_m, replayed.altitude_q16_m);
-  std::uint16_t flag_mask = 0xFFFF;
-  if (relative_known) {
-    field("relative_q16_m", unit.relative_q16_m, replayed.relative_q16_m);
+  unsigned flag_mask = 0xFFFFu;
+  if (fields == Fields::calibration_only) {
+    // Out of range also means "no ISA altitude for this p0"; no data follows from it.
+    flag_mask &= ~static_cast<unsigned>(flags::kOutOfRange | flags::kNoData |
+                                        flags::kRelativeNotValid);
   } else {
-    flag_mask = static_cast<std::uint16_t>(~flags::kRelativeNotValid);
+    field("method", static_cast<int>(unit.method), static_cast<int>(replayed.method));
+    field("altitude_q16_m", unit.altitude_q16_m, replayed.altitude_q16_m);
+    if (fields == Fields::all) {
+      field("relative_q16_m", unit.relative_q16_m, replayed.relative_q16_m);
+    } else {
+      flag_mask &= ~static_cast<unsigned>(flags::kRelativeNotValid);
+    }
   }
   field("flags", unit.flags & flag_mask, replayed.flags & flag_mask);
   if (diff.tellp() == 0) {
@@ -110,6 +118,10 @@ struct UnitRun {
   bool chain_known = false;
   bool resyncing = false;
   bool loss_since_info = true;  // frames lost since this run's last info frame (or none yet)
+  // Frames missing since the last sample; more than the samples missing means some were not
+  // samples, and one may have been a settings change: unconfirmed until the next info frame.
+  std::uint32_t frames_missing = 0;
+  bool settings_unconfirmed = false;
 };
 
 class CaptureReplay {
@@ -119,8 +131,9 @@ class CaptureReplay {
     begin_run();
   }
 
-  void frame_lost() {
+  void frame_lost(std::uint32_t frames) {
     ++result_.tally.losses;
+    run_.frames_missing += frames;
     run_.loss_since_info = true;
     if (run_.settings_known) {
       start_resync();
@@ -177,6 +190,8 @@ class CaptureReplay {
       }
     }
     run_.loss_since_info = false;
+    run_.frames_missing = 0;
+    run_.settings_unconfirmed = false;
   }
 
   void on_rezero() {
@@ -191,7 +206,13 @@ class CaptureReplay {
     if (run_.next_index && sent.sample_index < *run_.next_index) {
       restart();
     } else if (run_.next_index && sent.sample_index > *run_.next_index && !frame_loss_noted) {
-      frame_lost();  // samples missing although the frame sequence shows no gap
+      frame_lost(0);  // samples missing although the frame sequence shows no gap
+    }
+    if (run_.frames_missing != 0) {
+      const bool only_samples =
+          run_.next_index && run_.frames_missing <= sent.sample_index - *run_.next_index;
+      if (!only_samples && run_.settings_known) run_.settings_unconfirmed = true;
+      run_.frames_missing = 0;
     }
     run_.next_index = sent.sample_index + 1u;
 
@@ -228,9 +249,24 @@ class CaptureReplay {
     // A sample without a reading never reaches the chain: its relative half (0, not valid)
     // is known whatever the chain's state.
     const bool in_chain = (out.flags & flags::kNoData) == 0;
+    if (run_.settings_unconfirmed) {
+      // The chain is rebuilt as if the settings were unchanged: the next info frame either
+      // confirms them or starts the rebuild again with the new ones.
+      if (in_chain) {
+        resync_.push(out.altitude_q16_m, sent.relative_q16_m,
+                     (sent.flags & flags::kRelativeNotValid) == 0);
+      }
+      if (verify_) {
+        compare(sent, out, Fields::calibration_only, result_);
+        result_.tally.add(PartialReason::settings_unconfirmed);
+      }
+      return;
+    }
     if (!in_chain || run_.chain_known) {
-      if (verify_) compare(sent, out, true, result_);
-      if (verify_) ++result_.tally.full;
+      if (verify_) {
+        compare(sent, out, Fields::all, result_);
+        ++result_.tally.full;
+      }
       return;
     }
     const ChainResync::Step step =
@@ -243,10 +279,10 @@ class CaptureReplay {
       const unsigned others = out.flags & ~static_cast<unsigned>(flags::kRelativeNotValid);
       expected.flags = static_cast<std::uint16_t>(
           others | (step.relative_valid ? 0u : static_cast<unsigned>(flags::kRelativeNotValid)));
-      compare(sent, expected, true, result_);
+      compare(sent, expected, Fields::all, result_);
       ++result_.tally.full;
     } else {
-      compare(sent, out, false, result_);
+      compare(sent, out, Fields::all_but_relative, result_);
       result_.tally.add(step.reason);
     }
   }
@@ -319,11 +355,14 @@ ReplayResult replay_capture(const capture::Capture& capture, const ReplayOverrid
   for (const capture::DecodedMessage& decoded : capture.messages) {
     // Any frame missing from the sequence (lost on the link, or refused by the reader) may
     // have carried a sample, a re-zero reply or a settings change.
-    const bool lost = previous_sequence &&
-                      decoded.sequence != static_cast<std::uint16_t>(*previous_sequence + 1u);
+    const auto missing =
+        previous_sequence
+            ? static_cast<std::uint16_t>(decoded.sequence - *previous_sequence - 1u)
+            : std::uint16_t{0};
     previous_sequence = decoded.sequence;
+    const bool lost = missing != 0;
     if (lost) {
-      replay.frame_lost();
+      replay.frame_lost(missing);
     }
     if (const auto* info = std::get_if<protocol::InfoMessage>(&decoded.message)) {
       replay.on_info(*info);

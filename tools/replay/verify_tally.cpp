@@ -7,14 +7,17 @@ namespace wimu::tools::replay {
 const char* describe(PartialReason reason) {
   switch (reason) {
     case PartialReason::chain_refilling:
-      return "after lost frames, until the moving-average window refilled";
+      return "without relative_m after lost frames, until the moving-average window refilled";
     case PartialReason::bias_unknown:
-      return "while the unit captured a bias whose start was lost";
+      return "without relative_m while the unit captured a bias whose start was lost";
     case PartialReason::bias_resynchronised:
-      return "whose relative_m re-synchronised the bias";
+      return "without relative_m, which re-synchronised the bias";
     case PartialReason::filter_state_lost:
-      return "after lost frames with method C (the whitening filter's state cannot be rebuilt "
-             "until the chain resets)";
+      return "without relative_m after lost frames with method C (the whitening filter's state "
+             "cannot be rebuilt until the chain resets)";
+    case PartialReason::settings_unconfirmed:
+      return "with only the raw values, temperature and pressure after lost frames that may "
+             "have held a settings change, until the next info frame";
     case PartialReason::count:
       break;
   }
@@ -50,7 +53,7 @@ std::string reasons(const std::array<std::size_t, N>& counts) {
   std::string text;
   for (std::size_t i = 0; i < N; ++i) {
     if (counts[i] == 0) continue;
-    text += (text.empty() ? "" : ", ") + std::to_string(counts[i]) + " " +
+    text += (text.empty() ? "" : "; ") + std::to_string(counts[i]) + " " +
             describe(static_cast<Reason>(i));
   }
   return text;
@@ -71,7 +74,7 @@ std::vector<std::string> summary_lines(const VerifyTally& t) {
                   std::to_string(t.unchecked_total()) + " not checkable (of " +
                   std::to_string(t.samples) + " samples in the capture)");
   if (t.partial_total() != 0) {
-    lines.push_back("partly checked (all fields but relative_m): " +
+    lines.push_back("partly checked: " +
                     reasons<PartialReason>(t.partial));
   }
   if (t.unchecked_total() != 0) {

@@ -3,8 +3,10 @@
 // Every sample of the capture lands in exactly one class:
 //   fully recomputed  every field the unit computes (temperature, pressure, altitude, relative
 //                     altitude, method, flags) was recomputed from the raw UT/UP and compared;
-//   partly checked    the same except relative_m and its kRelativeNotValid bit, for a reason
-//                     below (the method chain's state is not known after lost frames);
+//   partly checked    some of these, for a reason below: all but relative_m and its
+//                     kRelativeNotValid bit while the method chain's state is rebuilt after
+//                     lost frames; only the raw values, temperature, pressure and the flags
+//                     they decide while the settings are not confirmed after lost frames;
 //   not checkable     nothing could be recomputed, for a reason below.
 // A value that could not be compared is never counted as a match.
 #pragma once
@@ -29,6 +31,11 @@ enum class PartialReason : std::size_t {
   // Method C after lost frames: the whitening filter's state depends on every input since its
   // reset, so only a chain reset in the capture (a settings change, a restart) gives it back.
   filter_state_lost,
+  // Lost frames that were not all samples may have held a settings change (a reply and its
+  // info frame): until the next info frame, only what the calibration alone decides (ut, up,
+  // oss, temperature, pressure, the flags but out-of-range, no-data and relative-not-valid) is
+  // compared; p0, the method and the chain may have changed.
+  settings_unconfirmed,
   count
 };
 
@@ -66,8 +73,8 @@ struct VerifyTally {
 // the samples compared (fully or partly) and M those with a difference. Then always
 //   "F fully recomputed, P partly checked, U not checkable (of S samples in the capture)"
 // then, only when non-zero,
-//   "partly checked (all fields but relative_m): 40 <reason>, 1 <reason>"
-//   "not checkable: 500 <reason>"
+//   "partly checked: 40 <fields and reason>; 1 <fields and reason>"
+//   "not checkable: 500 <reason>; 3 <reason>"
 //   "the capture has 1 place with lost frames and 1 unit restart"
 [[nodiscard]] std::vector<std::string> summary_lines(const VerifyTally& tally);
 

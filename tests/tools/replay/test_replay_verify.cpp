@@ -280,6 +280,36 @@ TEST(ReplayVerify, ALostRezeroReplyIsNotAMismatch) {
   EXPECT_EQ(r.tally.full, r.tally.samples - kBiasSamples);
 }
 
+// A settings change whose reply and info frame were both lost: until the next info frame
+// the replay cannot know p0 (nor the method or the chain), so it compares only what the
+// calibration decides, and then rebuilds the chain with the new settings. Comparing with the
+// old p0 would report the unit's correct altitudes as mismatches.
+TEST(ReplayVerify, ALostSettingsChangeIsNotAMismatch) {
+  const Bytes sent = simulate(10.0, 7, 0, {{4.1, {"p0", "100000"}}});
+  ASSERT_EQ(verify(sent).tally.full, count_samples(sent));
+  const Bytes bytes = edited(sent, [](auto& messages) {
+    for (std::size_t i = 0; i < messages.size(); ++i) {
+      if (std::holds_alternative<fp::ReplyMessage>(messages[i].message)) {
+        ASSERT_TRUE(std::holds_alternative<fp::InfoMessage>(messages[i + 1].message));
+        messages.erase(messages.begin() + static_cast<std::ptrdiff_t>(i),
+                       messages.begin() + static_cast<std::ptrdiff_t>(i + 2));
+        return;
+      }
+    }
+    FAIL() << "no reply";
+  });
+  const ReplayResult r = verify(bytes);
+  EXPECT_EQ(r.tally.mismatches, 0u);
+  // From the change (about sample 205) to the periodic info frame at tick 250.
+  const std::size_t unconfirmed = partial(r.tally, PartialReason::settings_unconfirmed);
+  EXPECT_GE(unconfirmed, 40u);
+  EXPECT_LE(unconfirmed, 50u);
+  EXPECT_EQ(r.tally.unchecked_total(), 0u);
+  // A changed temperature in that stretch is still found.
+  const Bytes changed = edited(bytes, [](auto& m) { sample_at(m, 220).temperature_dc += 1; });
+  EXPECT_EQ(verify(changed).tally.mismatches, 1u);
+}
+
 // Method C: the whitening filter's state is not rebuilt after a loss; a settings change (a
 // chain reset the capture shows) gives full checking back.
 TEST(ReplayVerify, MethodCAfterALossWaitsForAChainReset) {
