@@ -48,6 +48,32 @@ class WhiteningFilter {
   // Inputs clamped to +-kWhiteningInputLimitQ16 since construction.
   [[nodiscard]] std::uint32_t saturated_inputs() const { return saturated_inputs_; }
 
+  // The whole state (x[n-1], and y[n-1] in Q16.45). A host that lost track of a unit's filter
+  // (tools/replay after lost frames) runs two copies from the extreme states and knows the
+  // unit's once they agree: the update is monotone in y[n-1].
+  struct State {
+    std::int32_t previous_input_q16_m = 0;
+    std::int64_t previous_output_wide = 0;
+    [[nodiscard]] bool operator==(const State& other) const {
+      return previous_input_q16_m == other.previous_input_q16_m &&
+             previous_output_wide == other.previous_output_wide;
+    }
+  };
+  // |y[n-1]| of a filter run from any inputs never exceeds this: the l1 norm is_usable()
+  // allows (one unit more for its integer division) times the input limit, plus 2^11 for the
+  // roundings (under one unit per step, summed over the impulse response's 1 / (1 - |a1|) <=
+  // 2^10 steps). It is below 2^60, so push() cannot overflow from any state within it.
+  static constexpr std::int64_t kMaxStateWide =
+      (kMaxWhiteningL1NormQ29 + 1) * kWhiteningInputLimitQ16 + (std::int64_t{1} << 11);
+  [[nodiscard]] State state() const { return State{previous_input_q16_m_, previous_output_wide_}; }
+  // As if the filter had run into this state (|previous_output_wide| <= kMaxStateWide,
+  // |previous_input_q16_m| <= kWhiteningInputLimitQ16).
+  void set_state(const State& state) {
+    previous_input_q16_m_ = state.previous_input_q16_m;
+    previous_output_wide_ = state.previous_output_wide;
+    primed_ = true;
+  }
+
  private:
   void prime(std::int32_t sample_q16_m);
 
