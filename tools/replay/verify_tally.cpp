@@ -13,8 +13,8 @@ const char* describe(PartialReason reason) {
     case PartialReason::bias_resynchronised:
       return "without relative_m, which re-synchronised the bias";
     case PartialReason::filter_state_lost:
-      return "without relative_m after lost frames with method C (the whitening filter's state "
-             "cannot be rebuilt until the chain resets)";
+      return "without relative_m after lost frames with method C, until the whitening filter's "
+             "state had converged from the received samples";
     case PartialReason::settings_unconfirmed:
       return "with only the raw values, temperature and pressure after lost frames that may "
              "have held a settings change, until the next info frame";

@@ -28,8 +28,8 @@ enum class PartialReason : std::size_t {
   // This sample's relative_m gave the unit's bias back (bias = recomputed filter output -
   // relative_m), so it is the one sample whose relative_m is taken, not checked.
   bias_resynchronised,
-  // Method C after lost frames: the whitening filter's state depends on every input since its
-  // reset, so only a chain reset in the capture (a settings change, a restart) gives it back.
+  // Method C after lost frames: the whitening filter's state, enclosed between two copies
+  // started from its bounds, has not converged yet (chain_resync.hpp).
   filter_state_lost,
   // Lost frames that were not all samples may have held a settings change (a reply and its
   // info frame): until the next info frame, only what the calibration alone decides (ut, up,

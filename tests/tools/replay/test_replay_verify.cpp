@@ -310,19 +310,46 @@ TEST(ReplayVerify, ALostSettingsChangeIsNotAMismatch) {
   EXPECT_EQ(verify(changed).tally.mismatches, 1u);
 }
 
-// Method C: the whitening filter's state is not rebuilt after a loss; a settings change (a
-// chain reset the capture shows) gives full checking back.
-TEST(ReplayVerify, MethodCAfterALossWaitsForAChainReset) {
+// Method C after a loss: the window refills, then the whitening filter's state is enclosed
+// between two copies started from its bounds; each step shrinks the gap by |a1| (0.88 for
+// the paper's filter), so the copies agree after ln(2^61) / -ln(0.88) = 334 steps and a few
+// more for the last units; the next sample gives the bias back, and a 5 m change later on
+// is found.
+TEST(ReplayVerify, MethodCAfterALossConvergesAndChecksAgain) {
+  const Bytes sent = simulate(30.0, 7, 0, {{1.0, {"method", "C"}}});
+  ASSERT_EQ(verify(sent).tally.full, count_samples(sent));
+  const Bytes bytes = edited(sent, [](auto& m) { m.erase(m.begin() + static_cast<std::ptrdiff_t>(position_of_sample(m, 150))); });
+  const ReplayResult r = verify(bytes);
+  EXPECT_EQ(r.tally.mismatches, 0u);
+  EXPECT_EQ(partial(r.tally, PartialReason::chain_refilling), kMaLength - 1);
+  const std::size_t converging = partial(r.tally, PartialReason::filter_state_lost);
+  EXPECT_GE(converging, 334u);
+  EXPECT_LE(converging, 450u);
+  EXPECT_EQ(partial(r.tally, PartialReason::bias_resynchronised), 1u);
+  EXPECT_EQ(r.tally.full + r.tally.partial_total(), r.tally.samples);
+
+  const Bytes changed = edited(bytes, [](auto& m) { sample_at(m, 1200).relative_q16_m -= 5 * kOneMetreQ16; });
+  const ReplayResult c = verify(changed);
+  EXPECT_EQ(c.tally.mismatches, 1u);
+  ASSERT_EQ(c.first_mismatches.size(), 1u);
+  EXPECT_EQ(c.first_mismatches[0].sample_index, 1200u);
+}
+
+// A settings change (a chain reset the capture shows) gives full checking back at once.
+TEST(ReplayVerify, MethodCAfterALossIsCheckedInFullAgainFromAChainReset) {
   const Bytes sent = simulate(10.0, 7, 0, {{1.0, {"method", "C"}}, {6.0, {"ma", "8"}}});
   ASSERT_EQ(verify(sent).tally.full, count_samples(sent));
   const Bytes bytes = edited(sent, [](auto& m) { m.erase(m.begin() + static_cast<std::ptrdiff_t>(position_of_sample(m, 150))); });
   const ReplayResult r = verify(bytes);
   EXPECT_EQ(r.tally.mismatches, 0u);
-  // Samples 151 up to the change at 6 s (index 300, give or take the tick it lands on).
-  const std::size_t lost_c = partial(r.tally, PartialReason::filter_state_lost);
-  EXPECT_GE(lost_c, 145u);
-  EXPECT_LE(lost_c, 152u);
-  EXPECT_EQ(r.tally.full + lost_c, r.tally.samples);
+  // Samples 151 up to the change at 6 s (index 300, give or take the tick it lands on): too
+  // few for the filter to converge.
+  const std::size_t partly = r.tally.partial_total();
+  EXPECT_EQ(partial(r.tally, PartialReason::chain_refilling), kMaLength - 1);
+  EXPECT_EQ(partial(r.tally, PartialReason::filter_state_lost), partly - (kMaLength - 1));
+  EXPECT_GE(partly, 145u);
+  EXPECT_LE(partly, 152u);
+  EXPECT_EQ(r.tally.full + partly, r.tally.samples);
 }
 
 // Two runs of the unit back to back: the second starts with its own chain and bias.
