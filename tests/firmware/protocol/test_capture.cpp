@@ -14,6 +14,7 @@
 #include "firmware/protocol/frame.hpp"
 #include "firmware/sample_flags.hpp"
 #include "tools/capture/capture_reader.hpp"
+#include "tools/capture/info_check.hpp"
 #include "tools/capture/samples_csv.hpp"
 
 namespace wimu::tools::capture {
@@ -137,6 +138,64 @@ TEST(CaptureReader, ReadsFilesAndReportsMissingOnes) {
   EXPECT_EQ(read_capture_file(path).messages.size(), 102u);
   EXPECT_THROW((void)read_capture_file(path + ".does-not-exist"), std::exception);
   std::remove(path.c_str());
+}
+
+// Every value an info frame carries that the unit checks before it applies it is checked
+// before the host uses it; each refusal names the field and its value.
+TEST(CaptureReader, InfoFramesTheUnitCouldNotHaveSentAreRefused) {
+  EXPECT_EQ(info_refusal(datasheet_info()), "");
+  struct Case {
+    const char* expected;
+    void (*spoil)(fp::InfoMessage&);
+  };
+  const Case cases[] = {
+      {"sample_rate_hz is 0", [](fp::InfoMessage& i) { i.sample_rate_hz = 0; }},
+      {"ma_length is 0", [](fp::InfoMessage& i) { i.settings.ma_length = 0; }},
+      {"ma_length is 257", [](fp::InfoMessage& i) { i.settings.ma_length = 257; }},
+      {"p0_pa is 0", [](fp::InfoMessage& i) { i.settings.p0_pa = 0; }},
+      {"p0_pa is 110001", [](fp::InfoMessage& i) { i.settings.p0_pa = 110001; }},
+      {"whitening filter", [](fp::InfoMessage& i) { i.settings.whitening.a1_q29 = -(1 << 29); }},
+      {"oss 3", [](fp::InfoMessage& i) { i.settings.oss = 3; }},
+      {"temperature_period is 0",
+       [](fp::InfoMessage& i) { i.settings.temperature_period_samples = 0; }},
+      {"can_node_id is 0", [](fp::InfoMessage& i) { i.settings.can_node_id = 0; }},
+      {"calibration word 10", [](fp::InfoMessage& i) { i.calibration_words[10] = 0; }},
+  };
+  for (const Case& c : cases) {
+    fp::InfoMessage info = datasheet_info();
+    c.spoil(info);
+    EXPECT_NE(info_refusal(info).find(c.expected), std::string::npos)
+        << c.expected << ": " << info_refusal(info);
+  }
+  // A calibration the unit says it does not have is not looked at.
+  fp::InfoMessage uncalibrated = datasheet_info();
+  uncalibrated.calibration_valid = false;
+  uncalibrated.calibration_words[0] = 0xFFFF;
+  EXPECT_EQ(info_refusal(uncalibrated), "");
+}
+
+TEST(CaptureReader, RefusedInfoFramesAreSkippedWithTheirOffset) {
+  std::uint8_t wire[fp::kMaxWireFrameBytes];
+  Bytes stream;
+  fp::InfoMessage bad = datasheet_info();
+  bad.settings.ma_length = 0;
+  append(stream, fp::encode_sample_frame(0, sample(0), wire, sizeof wire), wire);
+  const std::size_t bad_offset = stream.size();
+  append(stream, fp::encode_info_frame(1, bad, wire, sizeof wire), wire);
+  append(stream, fp::encode_sample_frame(2, sample(1), wire, sizeof wire), wire);
+  const Capture c = decode_capture(stream);
+  EXPECT_EQ(c.stats.infos, 0u);
+  EXPECT_EQ(c.stats.samples, 2u);
+  EXPECT_EQ(c.stats.payload_errors, 1u);
+  EXPECT_EQ(c.stats.frames_lost, 0u);  // it arrived; only its content is refused
+  ASSERT_EQ(c.refused.size(), 1u);
+  EXPECT_EQ(c.refused[0].begin_offset, bad_offset);
+  EXPECT_EQ(c.refused[0].sequence, 1u);
+  EXPECT_EQ(c.refused[0].type, fp::MessageType::info);
+  EXPECT_EQ(describe(c.refused[0]), "byte " + std::to_string(bad_offset) +
+                                        ": info frame (sequence 1) skipped: ma_length is 0 "
+                                        "(valid 1..256)");
+  EXPECT_NE(describe(c).find(describe(c.refused[0])), std::string::npos);
 }
 
 TEST(SamplesCsv, CalibrationCommentIsTheContractLine) {
