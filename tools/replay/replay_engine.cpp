@@ -8,6 +8,7 @@
 
 #include "drivers/bmp085/bmp085_calibration.hpp"
 #include "firmware/app/telemetry_link.hpp"
+#include "firmware/protocol/event_message.hpp"
 #include "firmware/protocol/command.hpp"
 #include "firmware/sample_flags.hpp"
 #include "tools/cli/command_registry.hpp"
@@ -110,6 +111,9 @@ protocol::SampleMessage not_recomputed(const protocol::SampleMessage& sent) {
 struct UnitRun {
   bool settings_known = false;  // an info frame of this run was received
   bool calibrated = false;      // the latest info frame of this run carried a calibration
+  // A "sensor not ready" sample: the unit probes the sensor again and announces the
+  // calibration it reads with an info frame before the first sample computed with it.
+  bool calibration_due = false;
   drivers::Bmp085Calibration calibration{};
   std::optional<fw::ResetReport> reset;     // from this run's info frames
   std::optional<std::uint32_t> next_index;  // the sample index expected next
@@ -118,9 +122,13 @@ struct UnitRun {
   bool chain_known = false;
   bool resyncing = false;
   bool loss_since_info = true;  // frames lost since this run's last info frame (or none yet)
-  // Frames missing since the last sample; more than the samples missing means some were not
-  // samples, and one may have been a settings change: unconfirmed until the next info frame.
-  std::uint32_t frames_missing = 0;
+  // A settings change is a reply and, right after it, an info frame. It can hide in lost
+  // frames only when both were lost (two frames more than the samples missing), or when the
+  // reply arrived and the info frame was lost (`info_missed`); then the settings are
+  // unconfirmed until the next info frame. One other lost frame (an event, a re-zero reply)
+  // changes no setting.
+  std::uint32_t frames_missing = 0;  // since the last sample
+  bool info_missed = false;
   bool settings_unconfirmed = false;
 };
 
@@ -131,9 +139,13 @@ class CaptureReplay {
     begin_run();
   }
 
-  void frame_lost(std::uint32_t frames) {
+  void periodic_info_lost() { ++result_.tally.losses; }
+
+  // `info_due`: the frame before the gap was a reply the unit follows with an info frame.
+  void frame_lost(std::uint32_t frames, bool info_due) {
     ++result_.tally.losses;
     run_.frames_missing += frames;
+    run_.info_missed = run_.info_missed || info_due;
     run_.loss_since_info = true;
     if (run_.settings_known) {
       start_resync();
@@ -159,6 +171,7 @@ class CaptureReplay {
         pipeline_.set_calibration(cal);
       }
       run_.calibrated = true;
+      run_.calibration_due = false;
       result_.info = info;
     } else {
       // The unit says it has no calibrated sensor now; the next one it reads is announced
@@ -191,6 +204,7 @@ class CaptureReplay {
     }
     run_.loss_since_info = false;
     run_.frames_missing = 0;
+    run_.info_missed = false;
     run_.settings_unconfirmed = false;
   }
 
@@ -206,13 +220,16 @@ class CaptureReplay {
     if (run_.next_index && sent.sample_index < *run_.next_index) {
       restart();
     } else if (run_.next_index && sent.sample_index > *run_.next_index && !frame_loss_noted) {
-      frame_lost(0);  // samples missing although the frame sequence shows no gap
+      frame_lost(0, false);  // samples missing although the frame sequence shows no gap
     }
-    if (run_.frames_missing != 0) {
-      const bool only_samples =
-          run_.next_index && run_.frames_missing <= sent.sample_index - *run_.next_index;
-      if (!only_samples && run_.settings_known) run_.settings_unconfirmed = true;
+    if (run_.frames_missing != 0 || run_.info_missed) {
+      const std::uint64_t samples_missing =
+          run_.next_index ? sent.sample_index - *run_.next_index : 0u;
+      const bool change_may_hide =
+          !run_.next_index || run_.info_missed || run_.frames_missing >= samples_missing + 2u;
+      if (change_may_hide && run_.settings_known) run_.settings_unconfirmed = true;
       run_.frames_missing = 0;
+      run_.info_missed = false;
     }
     run_.next_index = sent.sample_index + 1u;
 
@@ -224,9 +241,14 @@ class CaptureReplay {
       // The unit had no calibrated sensor: it computed nothing, and neither does the replay.
       out = sent;
       unchecked(UncheckedReason::sensor_not_ready);
-    } else if (!run_.calibrated) {
+      run_.calibration_due = true;
+    } else if (!run_.calibrated || run_.calibration_due) {
       out = not_recomputed(sent);
       unchecked(UncheckedReason::no_calibration);
+      if ((sent.flags & flags::kNoData) == 0) {
+        // The unit's chain took a reading the replay's did not.
+        start_resync();
+      }
     } else {
       fw::RawSample raw;
       raw.ut = sent.ut;
@@ -352,6 +374,7 @@ ReplayResult replay_capture(const capture::Capture& capture, const ReplayOverrid
   result.refused = capture.refused;
   CaptureReplay replay(overrides, verify, result);
   std::optional<std::uint16_t> previous_sequence;
+  bool info_due = false;
   for (const capture::DecodedMessage& decoded : capture.messages) {
     // Any frame missing from the sequence (lost on the link, or refused by the reader) may
     // have carried a sample, a re-zero reply or a settings change.
@@ -361,9 +384,22 @@ ReplayResult replay_capture(const capture::Capture& capture, const ReplayOverrid
             : std::uint16_t{0};
     previous_sequence = decoded.sequence;
     const bool lost = missing != 0;
-    if (lost) {
-      replay.frame_lost(missing);
+    const auto* event = std::get_if<protocol::EventMessage>(&decoded.message);
+    if (lost && missing == 1 && !info_due && event != nullptr &&
+        event->code == protocol::EventCode::status) {
+      // The unit sends its periodic info frame immediately before each status event
+      // (Application::on_tick); a settings change or a new calibration has an info frame of
+      // its own. So one frame missing just before a status event is that periodic info
+      // frame, which only repeated what was in force: nothing the replay follows was lost.
+      replay.periodic_info_lost();
+    } else if (lost) {
+      replay.frame_lost(missing, info_due);
     }
+    // A reply to an accepted command other than a re-zero is followed by an info frame
+    // (Application::handle_command).
+    const auto* answer = std::get_if<protocol::ReplyMessage>(&decoded.message);
+    info_due = answer != nullptr && answer->status == protocol::ReplyStatus::ok &&
+               answer->command_id != static_cast<std::uint8_t>(protocol::CommandId::rezero);
     if (const auto* info = std::get_if<protocol::InfoMessage>(&decoded.message)) {
       replay.on_info(*info);
     } else if (const auto* reply = std::get_if<protocol::ReplyMessage>(&decoded.message)) {

@@ -29,7 +29,7 @@ const char* describe(UncheckedReason reason) {
     case UncheckedReason::no_info:
       return "before any info frame (calibration and settings unknown)";
     case UncheckedReason::no_calibration:
-      return "without a valid calibration in force (no info frame carried one)";
+      return "without a valid calibration in force (no info frame carried the one in use)";
     case UncheckedReason::sensor_not_ready:
       return "sensor not ready (the unit computed nothing)";
     case UncheckedReason::count:

@@ -42,7 +42,8 @@ enum class PartialReason : std::size_t {
 enum class UncheckedReason : std::size_t {
   // No info frame since the capture began or the unit restarted: no calibration, no settings.
   no_info,
-  // Settings known, but no info frame with a valid calibration is in force.
+  // Settings known, but no valid calibration in force: no info frame carried one, or the one
+  // the unit read after its sensor came back was in lost frames.
   no_calibration,
   // The unit had no calibrated sensor (kSensorNotReady): it computed nothing to recompute.
   sensor_not_ready,

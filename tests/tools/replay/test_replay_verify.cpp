@@ -310,6 +310,103 @@ TEST(ReplayVerify, ALostSettingsChangeIsNotAMismatch) {
   EXPECT_EQ(verify(changed).tally.mismatches, 1u);
 }
 
+// A link too slow for the 81-byte info frames drops the periodic ones (each goes out just
+// before a status event): they only repeat the settings in force, so losing them costs no
+// checking. Any other single lost frame there would have (the previous test).
+TEST(ReplayVerify, LostPeriodicInfoFramesCostNothing) {
+  const Bytes sent = simulate(10.0);
+  std::size_t dropped = 0;
+  const Bytes bytes = edited(sent, [&](auto& messages) {
+    for (std::size_t i = 1; i + 1 < messages.size(); ++i) {
+      const auto* event = std::get_if<fp::EventMessage>(&messages[i + 1].message);
+      if (std::holds_alternative<fp::InfoMessage>(messages[i].message) && event != nullptr &&
+          event->code == fp::EventCode::status) {
+        messages.erase(messages.begin() + static_cast<std::ptrdiff_t>(i));
+        ++dropped;
+      }
+    }
+  });
+  ASSERT_GE(dropped, 8u);
+  const ReplayResult r = verify(bytes);
+  EXPECT_EQ(r.tally.losses, dropped);
+  EXPECT_EQ(r.tally.full, r.tally.samples);
+  EXPECT_EQ(r.tally.mismatches, 0u);
+}
+
+// The reply arrived, its info frame (the new p0) did not: the settings are unconfirmed until
+// the next info frame, as when both are lost.
+TEST(ReplayVerify, ASettingsChangeWhoseInfoFrameWasLostIsNotAMismatch) {
+  const Bytes sent = simulate(10.0, 7, 0, {{4.1, {"p0", "100000"}}});
+  const Bytes bytes = edited(sent, [](auto& messages) {
+    for (std::size_t i = 0; i + 1 < messages.size(); ++i) {
+      if (std::holds_alternative<fp::ReplyMessage>(messages[i].message)) {
+        ASSERT_TRUE(std::holds_alternative<fp::InfoMessage>(messages[i + 1].message));
+        messages.erase(messages.begin() + static_cast<std::ptrdiff_t>(i + 1));
+        return;
+      }
+    }
+    FAIL() << "no reply";
+  });
+  const ReplayResult r = verify(bytes);
+  EXPECT_EQ(r.tally.mismatches, 0u);
+  EXPECT_GE(partial(r.tally, PartialReason::settings_unconfirmed), 40u);
+}
+
+// Status events lost (a link too slow for them): one frame that is no sample, before a
+// sample, cannot be a settings change (that is two frames, a reply and an info frame), but
+// could be a re-zero reply: the chain is rebuilt (M samples) and the settings stay trusted.
+TEST(ReplayVerify, LostStatusEventsCostOnlyTheChainRebuild) {
+  const Bytes sent = simulate(10.0);
+  std::size_t dropped = 0;
+  const Bytes bytes = edited(sent, [&](auto& messages) {
+    for (std::size_t i = 1; i < messages.size(); ++i) {
+      const auto* event = std::get_if<fp::EventMessage>(&messages[i].message);
+      if (event != nullptr && event->code == fp::EventCode::status && i > 20) {
+        messages.erase(messages.begin() + static_cast<std::ptrdiff_t>(i));
+        ++dropped;
+      }
+    }
+  });
+  ASSERT_GE(dropped, 8u);
+  const ReplayResult r = verify(bytes);
+  EXPECT_EQ(r.tally.mismatches, 0u);
+  EXPECT_EQ(partial(r.tally, PartialReason::settings_unconfirmed), 0u);
+  EXPECT_EQ(r.tally.partial_total(), dropped * kMaLength);
+}
+
+// After a "sensor not ready" sample the unit reads the calibration again and announces it in
+// an info frame before its next reading; with that frame lost, the readings up to the next
+// info frame are not computed with the old calibration, which may no longer be the chip's.
+TEST(ReplayVerify, ReadingsAfterTheSensorCameBackNeedTheCalibrationAnnounced) {
+  const Bytes bytes = edited(simulate(5.0), [](auto& m) {
+    fp::SampleMessage& gone = sample_at(m, 120);
+    gone.flags = flags::kSensorNotReady | flags::kNoData | flags::kRelativeNotValid;
+    gone.temperature_dc = 0;
+    gone.pressure_pa = 0;
+    gone.altitude_q16_m = 0;
+    gone.relative_q16_m = 0;
+  });
+  const capture::Capture capture = capture::decode_capture(bytes);
+  // Readings from 121 to the next info frame (the periodic one at tick 150).
+  std::size_t readings_before_info = 0;
+  bool after = false;
+  for (const auto& m : capture.messages) {
+    if (const auto* s = std::get_if<fp::SampleMessage>(&m.message)) {
+      if (after) ++readings_before_info;
+      after = after || s->sample_index == 120;
+    } else if (after && std::holds_alternative<fp::InfoMessage>(m.message)) {
+      break;
+    }
+  }
+  ASSERT_GE(readings_before_info, 25u);
+  const ReplayResult r = replay_capture(capture, {}, true);
+  EXPECT_EQ(unchecked(r.tally, UncheckedReason::sensor_not_ready), 1u);
+  EXPECT_EQ(unchecked(r.tally, UncheckedReason::no_calibration), readings_before_info);
+  // Those readings went into the unit's chain, not the replay's: it is rebuilt after them.
+  EXPECT_EQ(r.tally.partial_total(), kMaLength);
+  EXPECT_EQ(r.tally.mismatches, 0u);
+}
+
 // Method C after a loss: the window refills, then the whitening filter's state is enclosed
 // between two copies started from its bounds; each step shrinks the gap by |a1| (0.88 for
 // the paper's filter), so the copies agree after ln(2^61) / -ln(0.88) = 334 steps and a few
