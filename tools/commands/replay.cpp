@@ -83,8 +83,14 @@ int run(const Options& opt) {
   if (!opt.out.empty()) {
     write_samples(result, opt.out);
   }
-  for (const capture::RefusedPayload& refused : result.refused) {
-    std::fprintf(stderr, "%s: %s\n", opt.input.c_str(), capture::describe(refused).c_str());
+  constexpr std::size_t kListedRefusals = 20;  // the rest only counted
+  for (std::size_t i = 0; i < result.refused.size() && i < kListedRefusals; ++i) {
+    std::fprintf(stderr, "%s: %s\n", opt.input.c_str(),
+                 capture::describe(result.refused[i]).c_str());
+  }
+  if (result.refused.size() > kListedRefusals) {
+    std::fprintf(stderr, "%s: %zu more frames skipped as invalid\n", opt.input.c_str(),
+                 result.refused.size() - kListedRefusals);
   }
   if (opt.verify) {
     for (const replay::Mismatch& m : result.first_mismatches) {
