@@ -17,4 +17,6 @@ foreach(scenario static stairs circle fall)
 endforeach()
 add_test(NAME integration.replay_verify.unchecked_exit
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unchecked_exit.sh $<TARGET_FILE:wimu> ${work}/unchecked)
+add_test(NAME integration.replay_verify.impossible_info
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/impossible_info.sh $<TARGET_FILE:wimu> ${work}/impossible)
 set_property(DIRECTORY APPEND PROPERTY LABELS integration)

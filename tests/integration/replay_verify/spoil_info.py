@@ -1,0 +1,80 @@
+#!/usr/bin/env python3
+"""spoil_info.py IN OUT FIELD VALUE [NTH]
+
+Writes the capture IN to OUT with the NTH info frame (1-based, default 3: the first periodic
+one) changed: FIELD (sample_rate_hz, ma_length or p0_pa) set to VALUE, the frame's CRC
+recomputed, so only the replay's checks of the values can refuse it. Prints the byte offset
+of the changed frame in OUT. Written from docs/protocol.md (framing, info layout), not from
+the tools' code.
+"""
+import struct
+import sys
+
+FIELDS = {"sample_rate_hz": (67, "<H"), "ma_length": (49, "<H"), "p0_pa": (63, "<i")}
+
+
+def crc16_ccitt_false(data):
+    crc = 0xFFFF
+    for byte in data:
+        crc ^= byte << 8
+        for _ in range(8):
+            crc = ((crc << 1) ^ 0x1021) if crc & 0x8000 else crc << 1
+            crc &= 0xFFFF
+    return crc
+
+
+def cobs_decode(data):
+    out, i = bytearray(), 0
+    while i < len(data):
+        code = data[i]
+        out += data[i + 1:i + code]
+        i += code
+        if code != 0xFF and i < len(data):
+            out.append(0)
+    return bytes(out)
+
+
+def cobs_encode(data):
+    out, block = bytearray(), bytearray()
+    for byte in data:
+        if byte == 0:
+            out += bytes([len(block) + 1]) + block
+            block = bytearray()
+        else:
+            block.append(byte)
+            if len(block) == 254:
+                out += bytes([255]) + block
+                block = bytearray()
+    out += bytes([len(block) + 1]) + block
+    return bytes(out)
+
+
+def main():
+    src, dst, field, value = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
+    nth = int(sys.argv[5]) if len(sys.argv) > 5 else 3
+    offset, fmt = FIELDS[field]
+    raw = open(src, "rb").read()
+    pieces = raw.split(b"\x00")
+    out, infos, changed_at = bytearray(), 0, None
+    for piece in pieces[:-1]:
+        frame = cobs_decode(piece) if piece else b""
+        if len(frame) == 4 + 73 + 2 and frame[0] == 0x02:
+            infos += 1
+            body, crc = frame[:-2], frame[-2:]
+            order = "<H" if struct.pack("<H", crc16_ccitt_false(body)) == crc else ">H"
+            assert struct.pack(order, crc16_ccitt_false(body)) == crc, "CRC layout not understood"
+            if infos == nth:
+                body = bytearray(body)
+                struct.pack_into(fmt, body, 4 + offset, value)
+                piece = cobs_encode(bytes(body) + struct.pack(order, crc16_ccitt_false(body)))
+                changed_at = len(out)
+        out += piece + b"\x00"
+    out += pieces[-1]
+    if changed_at is None:
+        sys.exit(f"{src}: fewer than {nth} info frames")
+    open(dst, "wb").write(out)
+    print(changed_at)
+
+
+if __name__ == "__main__":
+    main()
