@@ -39,11 +39,23 @@ bool SimFlash::write_byte(std::size_t at, std::uint8_t value) {
   return true;
 }
 
+void SimFlash::attach_clock(VirtualClock* clock, const SimFlashTiming& timing) {
+  clock_ = clock;
+  timing_ = timing;
+}
+
+void SimFlash::stall(std::uint64_t us) {
+  if (clock_ == nullptr) return;
+  clock_->advance_by(us);
+  stalled_us_ += us;
+}
+
 bool SimFlash::erase_sector(std::uint32_t offset) {
   if (!powered_ || offset % geometry_.sector_bytes != 0 || offset >= memory_.size()) {
     return refuse();
   }
   ++counters_.erases;
+  stall(timing_.sector_erase_us);
   for (std::size_t i = 0; i < geometry_.sector_bytes; ++i) {
     if (!write_byte(offset + i, 0xFF)) {
       return false;
@@ -64,6 +76,8 @@ bool SimFlash::program(std::uint32_t offset, const std::uint8_t* data, std::size
     }
   }
   ++counters_.programs;
+  // The ROM programs in blocks of 256 bytes (a larger copy is several blocks back to back).
+  stall(std::uint64_t{timing_.program_us_per_256_bytes} * ((length + 255u) / 256u));
   for (std::size_t i = 0; i < length; ++i) {
     if (!write_byte(offset + i, data[i])) {
       return false;

@@ -32,6 +32,8 @@ SimulatedUnit::SimulatedUnit(const SimulatedUnitConfig& config, bsp::ByteStream*
     bus_.set_faults(&config_.faults, DeterministicRng::derive_seed(config.seed, kFaultStream));
   }
   bus_.attach(SimBmp085::kAddress7, sensor_);
+  // A save stalls the unit for the erase and program times, as the IAP calls do on the board.
+  flash_.attach_clock(&clock_);
   bsp::ByteStream* link = external_link_ != nullptr ? external_link_ : &link_;
   fw::BoardServices services{bus_, *link, clock_, flash_};
   services.reset.cause = config.reset_cause;

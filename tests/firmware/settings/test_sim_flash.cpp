@@ -78,5 +78,22 @@ TEST(SimFlash, CountsBytesWritten) {
   EXPECT_EQ(flash.bytes_written(), 256u + 16u);
 }
 
+TEST(SimFlash, WithAClockEraseAndProgramStallItForTheDatasheetTimes) {
+  SimFlash flash;
+  std::vector<std::uint8_t> unit(256, 0x5A);
+  EXPECT_TRUE(flash.erase_sector(0));  // no clock: no stall
+  EXPECT_EQ(flash.stalled_us(), 0u);
+  VirtualClock clock(1000);
+  flash.attach_clock(&clock);
+  EXPECT_TRUE(flash.erase_sector(4096));
+  EXPECT_EQ(clock.now_us64(), 1000u + 105000u);  // t_er, 105 ms maximum
+  EXPECT_TRUE(flash.program(4096, unit.data(), unit.size()));
+  EXPECT_EQ(clock.now_us64(), 1000u + 105000u + 1050u);  // t_prog per 256 bytes, maximum
+  EXPECT_EQ(flash.stalled_us(), 106050u);
+  // A refused operation does nothing, so it takes no time.
+  EXPECT_FALSE(flash.program(4096, unit.data(), unit.size()));
+  EXPECT_EQ(flash.stalled_us(), 106050u);
+}
+
 }  // namespace
 }  // namespace wimu::hostsim
