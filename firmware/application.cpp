@@ -76,12 +76,12 @@ void Application::start(std::uint32_t now_us) {
   started_ = true;
   emit_info();
   if (services_.reset.cause == ResetCause::fault) {
-    emit_event(protocol::EventCode::fault_reset, services_.reset.fault_pc);
+    emit_event(protocol::EventCode::fault_reset, services_.reset.fault_pc, 0);
   } else if (services_.reset.cause == ResetCause::watchdog) {
-    emit_event(protocol::EventCode::watchdog_reset, 0);
+    emit_event(protocol::EventCode::watchdog_reset, 0, 0);
   }
   if ((persistent_flags_ & sample_flags::kSettingsDefault) != 0) {
-    emit_event(protocol::EventCode::settings_defaults, 0);
+    emit_event(protocol::EventCode::settings_defaults, 0, 0);
   }
   sensor_.begin(now_us);
 }
@@ -92,18 +92,16 @@ std::uint32_t Application::run(std::uint32_t now_us) {
   }
   receive_commands();
   sensor_.poll(now_us);
-  if (sensor_.sample_available()) {
-    on_sample(sensor_.take_sample());
-  }
+  take_samples();
   // Ticks are absolute (start + k * period), so a late run() never shifts the grid. A run()
-  // that comes more than a period late handles each missed tick in turn.
+  // that comes more than a period late (the CPU stalled, e.g. in a flash erase) handles each
+  // missed tick in turn: each one's sample is started and, overrun by the next tick, sent as
+  // such, so every index is sent once and in order.
   while (bsp::time_reached(now_us, next_tick_us_)) {
     on_tick(now_us);
     next_tick_us_ += settings::kSamplePeriodUs;
     sensor_.poll(now_us);
-    if (sensor_.sample_available()) {
-      on_sample(sensor_.take_sample());
-    }
+    take_samples();
   }
   std::uint32_t wake_us = next_tick_us_;
   if (sensor_.busy() && bsp::time_diff_us(sensor_.next_event_us(), wake_us) < 0) {
@@ -123,32 +121,33 @@ void Application::on_tick(std::uint32_t now_us) {
   if (index % kTicksPerSecond == 0 && index != 0) {
     emit_info();
     refresh_counters();
-    emit_event(protocol::EventCode::status, 0);
+    emit_event(protocol::EventCode::status, 0, index);
     if (can_) {
       can_->publish_status(static_cast<std::uint16_t>(link_.frames_dropped() & 0xFFFFu));
     }
   }
 
   if (sensor_.calibrated()) {
-    acquiring_index_ = index;
-    sensor_.start_sample(now_us);
+    // The driver labels each sample with its tick: a sample abandoned by this start comes back
+    // with its own index, not this one.
+    sensor_.start_sample(now_us, index);
+    take_samples();
     return;
   }
 
   // No usable sensor: the unit keeps its 50 Hz stream, every sample flagged, and retries the
-  // probe once a second.
+  // probe once a second. A failed probe is reported after the first sample it left without
+  // data, and labelled with it.
   const bool probing = sensor_.state() == drivers::Bmp085State::probing ||
                        sensor_.state() == drivers::Bmp085State::calibrating;
+  bool report_failure = false;
+  std::uint16_t failed_init = 0;
   if (!probing) {
     if (!probe_failure_reported_) {
       probe_failure_reported_ = true;
       ++counters_.probe_failures;
-      const std::uint16_t init = sensor_.init_health();
-      if ((init & drivers::bmp085_health::kCalibrationInvalid) != 0) {
-        emit_event(protocol::EventCode::calibration_invalid, init);
-      } else {
-        emit_event(protocol::EventCode::sensor_probe_failed, init);
-      }
+      report_failure = true;
+      failed_init = sensor_.init_health();
     }
     if (index >= next_probe_tick_) {
       next_probe_tick_ = index + kTicksPerSecond;
@@ -164,18 +163,29 @@ void Application::on_tick(std::uint32_t now_us) {
       sample_flags::kSensorNotReady | sample_flags::kNoData | sample_flags::kRelativeNotValid |
       driver_bits(sensor_.init_health()));
   emit_sample(record);
+  if (report_failure) {
+    emit_event((failed_init & drivers::bmp085_health::kCalibrationInvalid) != 0
+                   ? protocol::EventCode::calibration_invalid
+                   : protocol::EventCode::sensor_probe_failed,
+               failed_init, index);
+  }
+}
+
+void Application::take_samples() {
+  while (sensor_.sample_available()) {
+    on_sample(sensor_.take_sample());
+  }
 }
 
 void Application::on_sample(const drivers::Bmp085Sample& sample) {
+  bool recovered = false;
   if (!calibration_loaded_) {
     // First sample since a (re)probe: the pipeline takes the calibration just read, and an
     // info frame publishes it (a host needs it to recompute the samples).
     pipeline_.set_calibration(sensor_.calibration());
     calibration_loaded_ = true;
-    if (probe_failure_reported_) {
-      probe_failure_reported_ = false;
-      emit_event(protocol::EventCode::sensor_recovered, 0);
-    }
+    recovered = probe_failure_reported_;
+    probe_failure_reported_ = false;
     emit_info();
   }
   RawSample raw;
@@ -187,12 +197,17 @@ void Application::on_sample(const drivers::Bmp085Sample& sample) {
   raw.health = static_cast<std::uint16_t>(
       sample.health & ~(drivers::bmp085_health::kOutOfRange |
                         drivers::bmp085_health::kCompensationError));
-  SampleRecord record = pipeline_.process(acquiring_index_, raw);
+  SampleRecord record = pipeline_.process(sample.tag, raw);
   if (sample.temperature_fresh) {
     record.flags |= sample_flags::kTemperatureFresh;
   }
-  track_sensor_health(record.flags, sample.up);
+  // The sample first, then the events it causes: a host reads an event with the sample it
+  // names already in hand.
   emit_sample(record);
+  if (recovered) {
+    emit_event(protocol::EventCode::sensor_recovered, 0, record.sample_index);
+  }
+  track_sensor_health(record.sample_index, record.flags, sample.up);
 }
 
 void Application::emit_sample(const SampleRecord& record) {
@@ -218,22 +233,23 @@ void Application::emit_sample(const SampleRecord& record) {
   watchdog_permission_ = true;
 }
 
-void Application::track_sensor_health(std::uint16_t flags, std::uint32_t up) {
+void Application::track_sensor_health(std::uint32_t sample_index, std::uint16_t flags,
+                                      std::uint32_t up) {
   using namespace drivers::bmp085_health;
   const bool faulty = (flags & (kBusError | kNotReady | kOverrun)) != 0;
   if (faulty && !sensor_fault_reported_) {
     sensor_fault_reported_ = true;
     emit_event((flags & kOverrun) != 0 ? protocol::EventCode::overrun
                                        : protocol::EventCode::bus_error,
-               flags);
+               flags, sample_index);
   } else if (!faulty && sensor_fault_reported_) {
     sensor_fault_reported_ = false;
-    emit_event(protocol::EventCode::sensor_recovered, 0);
+    emit_event(protocol::EventCode::sensor_recovered, 0, sample_index);
   }
   const bool stuck = (flags & kStuck) != 0;
   if (stuck && !stuck_reported_) {
     stuck_reported_ = true;
-    emit_event(protocol::EventCode::sensor_stuck, up);
+    emit_event(protocol::EventCode::sensor_stuck, up, sample_index);
   } else if (!stuck) {
     stuck_reported_ = false;
   }
@@ -281,10 +297,11 @@ void Application::publish_can_info() {
   can_->publish_info(info);
 }
 
-void Application::emit_event(protocol::EventCode code, std::uint32_t detail) {
+void Application::emit_event(protocol::EventCode code, std::uint32_t detail,
+                             std::uint32_t sample_index) {
   refresh_counters();
   protocol::EventMessage event;
-  event.sample_index = tick_index_;
+  event.sample_index = sample_index;
   event.code = code;
   event.detail = detail;
   event.counters = counters_;
@@ -369,8 +386,10 @@ void Application::handle_command(const protocol::Frame& frame) {
   link_.send_reply(protocol::make_reply(frame, status));
   if (status != protocol::ReplyStatus::ok) {
     const std::uint8_t id = frame.payload_length > 0 ? frame.payload[0] : 0;
+    // Labelled with the sample whose period is running (the last tick started).
     emit_event(protocol::EventCode::command_rejected,
-               (static_cast<std::uint32_t>(id) << 8) | static_cast<std::uint32_t>(status));
+               (static_cast<std::uint32_t>(id) << 8) | static_cast<std::uint32_t>(status),
+               tick_index_ == 0 ? 0 : tick_index_ - 1);
   }
   if (status == protocol::ReplyStatus::ok &&
       (changed || command.id == protocol::CommandId::request_info)) {

@@ -54,12 +54,14 @@ class Application {
 
  private:
   void on_tick(std::uint32_t now_us);
+  void take_samples();
   void on_sample(const drivers::Bmp085Sample& sample);
   void emit_sample(const SampleRecord& record);
   void emit_info();
   void publish_can_info();
-  void emit_event(protocol::EventCode code, std::uint32_t detail);
-  void track_sensor_health(std::uint16_t health, std::uint32_t up);
+  // `sample_index`: the sample the event concerns (docs/protocol.md, event frame).
+  void emit_event(protocol::EventCode code, std::uint32_t detail, std::uint32_t sample_index);
+  void track_sensor_health(std::uint32_t sample_index, std::uint16_t flags, std::uint32_t up);
   void receive_commands();
   void handle_command(const protocol::Frame& frame);
   protocol::ReplyStatus apply_settings(const settings::Settings& candidate);
@@ -80,7 +82,6 @@ class Application {
 
   std::uint32_t next_tick_us_ = 0;
   std::uint32_t tick_index_ = 0;         // index of the next tick
-  std::uint32_t acquiring_index_ = 0;    // sample index of the conversion in flight
   std::uint32_t samples_produced_ = 0;
   std::uint32_t next_probe_tick_ = 0;    // tick at which a failed probe is retried
   std::uint16_t persistent_flags_ = 0;   // kSettingsDefault, kFaultRecovered

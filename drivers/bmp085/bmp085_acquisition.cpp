@@ -112,7 +112,7 @@ void Bmp085::begin(std::uint32_t now_us) {
   poll(now_us);
 }
 
-void Bmp085::start_sample(std::uint32_t now_us) {
+void Bmp085::start_sample(std::uint32_t now_us, std::uint32_t tag) {
   if (state_ == Bmp085State::sampling) {
     // The previous sample did not finish in its period: abandon it, delivered as an overrun.
     if (transfer_active_) {
@@ -130,6 +130,7 @@ void Bmp085::start_sample(std::uint32_t now_us) {
   if (state_ != Bmp085State::ready) {
     // Not probed or not calibrated (or still starting up): a sample that says so at once.
     Bmp085Sample not_ready;
+    not_ready.tag = tag;
     not_ready.oss = config_.oss;
     not_ready.health = static_cast<std::uint16_t>(
         bmp085_health::kNotReady |
@@ -139,6 +140,7 @@ void Bmp085::start_sample(std::uint32_t now_us) {
   }
 
   sample_ = Bmp085Sample{};
+  sample_.tag = tag;
   sample_oss_ = config_.oss;
   sample_start_us_ = now_us;
   sample_.oss = sample_oss_;
@@ -571,17 +573,35 @@ void Bmp085::finish_sample(std::uint32_t /*now_us*/) {
 }
 
 void Bmp085::deliver(const Bmp085Sample& sample) {
-  delivered_ = sample;
-  if (delivered_.health & bmp085_health::kNoData) {
-    delivered_.reading.temperature_dc = kInvalidReading;
-    delivered_.reading.pressure_pa = kInvalidReading;
+  if (delivered_count_ == kDeliveryQueueLength) {
+    // A caller that does not take its samples loses the oldest, counted.
+    delivered_first_ = static_cast<std::uint8_t>((delivered_first_ + 1) % kDeliveryQueueLength);
+    --delivered_count_;
+    ++counters_.samples_lost;
   }
-  sample_available_ = true;
+  Bmp085Sample& slot =
+      delivered_[(delivered_first_ + delivered_count_) % kDeliveryQueueLength];
+  slot = sample;
+  if (slot.health & bmp085_health::kNoData) {
+    slot.reading.temperature_dc = kInvalidReading;
+    slot.reading.pressure_pa = kInvalidReading;
+  }
+  ++delivered_count_;
 }
 
 Bmp085Sample Bmp085::take_sample() {
-  sample_available_ = false;
-  return delivered_;
+  if (delivered_count_ == 0) {
+    // Nothing delivered (a caller's error): answered with a sample that carries no data.
+    Bmp085Sample none;
+    none.health = bmp085_health::kNotReady;
+    none.reading.temperature_dc = kInvalidReading;
+    none.reading.pressure_pa = kInvalidReading;
+    return none;
+  }
+  const Bmp085Sample sample = delivered_[delivered_first_];
+  delivered_first_ = static_cast<std::uint8_t>((delivered_first_ + 1) % kDeliveryQueueLength);
+  --delivered_count_;
+  return sample;
 }
 
 }  // namespace wimu::drivers

@@ -71,6 +71,7 @@ inline constexpr std::uint16_t kNoData = kBusError | kNotReady | kCalibrationInv
 inline constexpr std::int32_t kInvalidReading = INT32_MIN;
 
 struct Bmp085Sample {
+  std::uint32_t tag = 0;             // the caller's label given to start_sample() (a sample index)
   std::uint16_t ut = 0;              // raw temperature in force for this sample
   std::uint32_t up = 0;              // raw pressure, already >> (8 - oss)
   std::uint8_t oss = 0;
@@ -89,6 +90,7 @@ struct Bmp085Counters {
   std::uint32_t probe_failures = 0;
   std::uint32_t calibration_failures = 0;
   std::uint32_t overruns = 0;
+  std::uint32_t samples_lost = 0;    // delivered but never taken before the queue filled
 };
 
 enum class Bmp085State : std::uint8_t {
@@ -111,9 +113,11 @@ class Bmp085 {
 
   // Starts probe + calibration; progress through poll(). state() ends in ready or idle.
   void begin(std::uint32_t now_us);
-  // At each tick: starts the conversions for one sample. If the previous sample has not
-  // finished, it is abandoned and delivered flagged kOverrun.
-  void start_sample(std::uint32_t now_us);
+  // At each tick: starts the conversions for one sample, labelled `tag` (the sample it comes
+  // back with carries it). If the previous sample has not finished, it is abandoned first and
+  // delivered flagged kOverrun with its own tag: the two may then both be waiting to be taken
+  // (a new sample can end at once, e.g. on an address NACK).
+  void start_sample(std::uint32_t now_us, std::uint32_t tag);
   // Advances the state machine; call on every event (timer, I2C completion).
   void poll(std::uint32_t now_us);
   // The next time poll() has something to do; only meaningful while busy().
@@ -138,8 +142,10 @@ class Bmp085 {
   // At most this many re-checks per conversion, whatever the sample period.
   static constexpr std::uint8_t kMaxLateRechecks = 16;
 
-  // A finished sample, once per start_sample().
-  [[nodiscard]] bool sample_available() const { return sample_available_; }
+  // Finished samples, one per start_sample(), oldest first. Up to kDeliveryQueueLength wait
+  // to be taken; the caller takes them all after each start_sample() and poll().
+  static constexpr std::uint8_t kDeliveryQueueLength = 2;
+  [[nodiscard]] bool sample_available() const { return delivered_count_ > 0; }
   Bmp085Sample take_sample();
 
   [[nodiscard]] Bmp085State state() const { return state_; }
@@ -187,7 +193,6 @@ class Bmp085 {
   Bmp085Config config_{};
   Bmp085State state_ = Bmp085State::idle;
   bool calibrated_ = false;
-  bool sample_available_ = false;
   std::uint32_t next_event_us_ = 0;
   Bmp085Calibration calibration_{};
   Bmp085Counters counters_{};
@@ -215,7 +220,9 @@ class Bmp085 {
 
   // The sample being acquired and what persists between samples.
   Bmp085Sample sample_{};
-  Bmp085Sample delivered_{};
+  Bmp085Sample delivered_[kDeliveryQueueLength] = {};
+  std::uint8_t delivered_first_ = 0;
+  std::uint8_t delivered_count_ = 0;
   std::uint8_t sample_oss_ = 0;
   std::uint32_t sample_start_us_ = 0;  // the tick of the sample being acquired
   bool temperature_due_ = false;

@@ -27,6 +27,7 @@ struct Rig {
   test::FakeBmp085Bus bus{clock};
   Bmp085 driver{bus};
   std::uint32_t poll_delay_us = 0;  // how late the scheduler calls poll()
+  std::uint32_t tag = 0;            // the last sample's label
 
   Rig() { clock.now_us = kT0; }
 
@@ -49,7 +50,7 @@ struct Rig {
   }
   Bmp085Sample sample_at(std::uint32_t tick_us) {
     clock.now_us = tick_us;
-    driver.start_sample(tick_us);
+    driver.start_sample(tick_us, ++tag);
     run(tick_us + driver.config().sample_period_us);
     EXPECT_TRUE(driver.sample_available());
     return driver.take_sample();
@@ -370,7 +371,7 @@ TEST(Bmp085Sampling, EndOfConversionSignalReadsEarly) {
   const std::size_t n0 = rig.bus.log.size();
   const std::uint32_t t = kT0 + 20000;
   rig.clock.now_us = t;
-  rig.driver.start_sample(t);
+  rig.driver.start_sample(t, 1);
   rig.clock.now_us = t + 4600;  // the EOC pin rose (the fake's conversion ended at 4.5 ms)
   rig.driver.end_of_conversion(t + 4600);
   rig.driver.poll(t + 4600);
@@ -608,7 +609,7 @@ TEST(Bmp085LateChip, EndOfConversionSignalNeedsNoScoRead) {
   rig.begin();
   const std::uint32_t t = kT0 + 20000;
   rig.clock.now_us = t;
-  rig.driver.start_sample(t);
+  rig.driver.start_sample(t, 1);
   rig.clock.now_us = t + 4600;
   rig.driver.end_of_conversion(t + 4600);
   rig.driver.poll(t + 4600);
@@ -620,17 +621,19 @@ TEST(Bmp085Health, OverrunAbandonsTheSampleAndKeepsTheChipQuiet) {
   rig.begin();
   const std::uint32_t t = kT0 + 20000;
   rig.clock.now_us = t;
-  rig.driver.start_sample(t);  // temperature conversion running until t + 5000
+  rig.driver.start_sample(t, 7);  // temperature conversion running until t + 5000
   rig.clock.now_us = t + 3000;
-  rig.driver.start_sample(t + 3000);  // too early: the first sample is abandoned
+  rig.driver.start_sample(t + 3000, 8);  // too early: the first sample is abandoned
   ASSERT_TRUE(rig.driver.sample_available());
   const Bmp085Sample abandoned = rig.driver.take_sample();
+  EXPECT_EQ(abandoned.tag, 7u);  // it keeps its own label, not the new sample's
   EXPECT_NE(abandoned.health & h::kOverrun, 0);
   expect_no_data(abandoned);
   EXPECT_EQ(rig.driver.counters().overruns, 1u);
   rig.run(t + 3000 + 20000);
   ASSERT_TRUE(rig.driver.sample_available());
   const Bmp085Sample s = rig.driver.take_sample();
+  EXPECT_EQ(s.tag, 8u);
   expect_datasheet_value(s);
   EXPECT_TRUE(s.temperature_fresh);  // the abandoned temperature is read again
   EXPECT_EQ(rig.bus.transfers_during_conversion(), 0);

@@ -2,6 +2,7 @@
 // sensor, commands, settings persistence, a full link, and faults.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <set>
 
 #include "firmware/sample_flags.hpp"
@@ -195,6 +196,94 @@ TEST(Application, BusFaultsAreFlaggedNeverPlausibleAndRecovered) {
   }
   EXPECT_TRUE(fault_event);
   EXPECT_TRUE(recovered);
+}
+
+TEST(Application, AFlashSaveStallSendsEveryIndexOnceAndInOrder) {
+  // The save's erase + program stall the CPU for about 106 ms (hostsim/sim_flash.hpp, from
+  // the LPC1768 datasheet): a sample is in flight and five ticks go by unserved.
+  UnitHarness unit;
+  unit.run_until(kSecondUs + 3000);  // sample 50's temperature conversion is running
+  unit.send_command(1, protocol::make_save_settings());
+  unit.run_until(3 * kSecondUs);
+  EXPECT_GE(unit.flash_.stalled_us(), 100000u);
+  const Decoded d = unit.decoded();
+  ASSERT_EQ(d.replies.size(), 1u);
+  EXPECT_EQ(d.replies[0].status, protocol::ReplyStatus::ok);
+  ASSERT_GE(d.samples.size(), 149u);
+  std::size_t overruns = 0;
+  for (std::size_t i = 0; i < d.samples.size(); ++i) {
+    ASSERT_EQ(d.samples[i].sample_index, i) << "position " << i;
+    if ((d.samples[i].flags & sample_flags::kOverrun) != 0) {
+      ++overruns;
+      EXPECT_NE(d.samples[i].flags & sample_flags::kNoData, 0) << "sample " << i;
+    }
+  }
+  EXPECT_GE(overruns, 1u);  // the stall was seen, and said so
+  EXPECT_EQ(d.samples.back().flags & sample_flags::kNoData, 0);
+}
+
+TEST(Application, AnEventIsLabelledWithTheSampleItConcernsAndFollowsIt) {
+  // The reading freezes at 2 s; the driver flags the 50th identical UP as stuck.
+  UnitHarness unit(true, "frozen=2:3");
+  unit.run_until(5 * kSecondUs);
+  const Decoded d = unit.decoded();
+  std::optional<std::uint32_t> first_stuck;
+  for (const auto& s : d.samples) {
+    if ((s.flags & sample_flags::kStuck) != 0) {
+      first_stuck = s.sample_index;
+      break;
+    }
+  }
+  ASSERT_TRUE(first_stuck.has_value());
+  std::optional<std::size_t> event_at, sample_at;
+  for (std::size_t i = 0; i < d.order.size(); ++i) {
+    if (d.order[i].type == protocol::MessageType::sample &&
+        d.order[i].sample_index == *first_stuck && !sample_at) {
+      sample_at = i;
+    }
+  }
+  std::size_t event_index = 0;
+  for (std::size_t i = 0; i < d.events.size(); ++i) {
+    if (d.events[i].code == protocol::EventCode::sensor_stuck) {
+      event_index = i;
+      break;
+    }
+  }
+  ASSERT_LT(event_index, d.events.size());
+  ASSERT_EQ(d.events[event_index].code, protocol::EventCode::sensor_stuck);
+  EXPECT_EQ(d.events[event_index].sample_index, *first_stuck);
+  // ... and the event frame comes after that sample's frame.
+  std::size_t events_seen = 0;
+  for (std::size_t i = 0; i < d.order.size(); ++i) {
+    if (d.order[i].type == protocol::MessageType::event && events_seen++ == event_index) {
+      event_at = i;
+    }
+  }
+  ASSERT_TRUE(sample_at && event_at);
+  EXPECT_GT(*event_at, *sample_at);
+}
+
+TEST(Application, ASensorFaultEventIsLabelledWithTheFaultySample) {
+  UnitHarness unit(true, "disappear=2:1");
+  unit.run_until(4 * kSecondUs);
+  const Decoded d = unit.decoded();
+  std::optional<std::uint32_t> first_bad;
+  for (const auto& s : d.samples) {
+    if ((s.flags & sample_flags::kBusError) != 0) {
+      first_bad = s.sample_index;
+      break;
+    }
+  }
+  ASSERT_TRUE(first_bad.has_value());
+  bool found = false;
+  for (const auto& e : d.events) {
+    if (e.code == protocol::EventCode::bus_error) {
+      EXPECT_EQ(e.sample_index, *first_bad);
+      found = true;
+      break;
+    }
+  }
+  EXPECT_TRUE(found);
 }
 
 TEST(Application, AWatchdogResetIsReportedAndFlagged) {

@@ -1,5 +1,5 @@
 // A whole unit on the PC for the application tests: the real Application on a simulated
-// BMP085 (hostsim), a simulated flash, and an in-memory link whose transmit space can be
+// BMP085 (hostsim), a simulated flash that stalls the clock as the LPC1768's IAP does, and an in-memory link whose transmit space can be
 // limited. Time advances event by event, as fast as the CPU allows.
 #pragma once
 
@@ -62,6 +62,12 @@ struct Decoded {
   std::vector<protocol::EventMessage> events;
   std::vector<protocol::ReplyMessage> replies;
   std::vector<std::uint16_t> sequences;  // of every frame, in order
+  // Every decoded frame in wire order: its type and the sample index it carries (replies: 0).
+  struct Entry {
+    protocol::MessageType type;
+    std::uint32_t sample_index;
+  };
+  std::vector<Entry> order;
   protocol::DecoderStats stats{};
 };
 
@@ -75,22 +81,34 @@ inline Decoded decode(const std::vector<std::uint8_t>& bytes) {
     switch (f.type) {
       case protocol::MessageType::sample: {
         protocol::SampleMessage m;
-        if (protocol::unpack(f.payload, f.payload_length, m)) out.samples.push_back(m);
+        if (protocol::unpack(f.payload, f.payload_length, m)) {
+          out.samples.push_back(m);
+          out.order.push_back({f.type, m.sample_index});
+        }
         break;
       }
       case protocol::MessageType::info: {
         protocol::InfoMessage m;
-        if (protocol::unpack(f.payload, f.payload_length, m)) out.infos.push_back(m);
+        if (protocol::unpack(f.payload, f.payload_length, m)) {
+          out.infos.push_back(m);
+          out.order.push_back({f.type, m.sample_index});
+        }
         break;
       }
       case protocol::MessageType::event: {
         protocol::EventMessage m;
-        if (protocol::unpack(f.payload, f.payload_length, m)) out.events.push_back(m);
+        if (protocol::unpack(f.payload, f.payload_length, m)) {
+          out.events.push_back(m);
+          out.order.push_back({f.type, m.sample_index});
+        }
         break;
       }
       case protocol::MessageType::reply: {
         protocol::ReplyMessage m;
-        if (protocol::unpack(f.payload, f.payload_length, m)) out.replies.push_back(m);
+        if (protocol::unpack(f.payload, f.payload_length, m)) {
+          out.replies.push_back(m);
+          out.order.push_back({f.type, 0});
+        }
         break;
       }
       case protocol::MessageType::command:
@@ -117,6 +135,7 @@ class UnitHarness {
       bus_.set_faults(&plan_, 7);
     }
     if (attach_sensor) bus_.attach(hostsim::SimBmp085::kAddress7, sensor_);
+    flash_.attach_clock(&clock_);  // a save stalls the unit as the IAP calls do
     make_app();
   }
 

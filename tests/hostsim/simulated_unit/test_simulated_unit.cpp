@@ -145,6 +145,27 @@ TEST(SimulatedUnit, DeliversCommandBytesAtTheirTime) {
   EXPECT_EQ(unit.link().receive_pending(), 0u);
 }
 
+TEST(SimulatedUnit, ASaveStallsTheUnitAsTheIapDoesAndNoIndexIsLostOrRepeated) {
+  // The save is scheduled while a conversion runs; its sector erase and program stall the
+  // unit (hostsim/sim_flash.hpp) past five ticks.
+  SimulatedUnitConfig config;
+  config.scenario = ScenarioKind::static_rest;
+  SimulatedUnit unit(config);
+  std::uint8_t frame[64];
+  const std::size_t n = fw::protocol::encode_command_frame(
+      5, fw::protocol::make_save_settings(), frame, sizeof frame);
+  ASSERT_GT(n, 0u);
+  ASSERT_TRUE(unit.schedule_bytes(2003000, std::vector<std::uint8_t>(frame, frame + n)));
+  unit.run_until(4000000);
+  EXPECT_GE(unit.flash().stalled_us(), 100000u);
+  const Decoded d = decode(unit.link().bytes());
+  ASSERT_EQ(d.replies.size(), 1u);
+  ASSERT_GE(d.samples.size(), 199u);
+  for (std::size_t i = 0; i < d.samples.size(); ++i) {
+    ASSERT_EQ(d.samples[i].sample_index, i) << "position " << i;
+  }
+}
+
 TEST(SimulatedUnit, FaultsReachTheBusAndTheUnitKeepsStreaming) {
   SimulatedUnitConfig config;
   config.scenario = ScenarioKind::static_rest;
