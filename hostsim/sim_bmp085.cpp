@@ -55,7 +55,9 @@ void SimBmp085::complete_if_due() {
   if (converting_ && clock_.now_us64() >= conversion_end_us_) {
     result_ = pending_result_;
     converting_ = false;
-    control_ = static_cast<std::uint8_t>(control_ & ~reg::kControlSco);
+    if (config_.implements_sco) {
+      control_ = static_cast<std::uint8_t>(control_ & ~reg::kControlSco);
+    }
   }
 }
 
@@ -123,7 +125,8 @@ bool SimBmp085::start_conversion(std::uint8_t command) {
   c.end_us = clock_.now_us64() + duration_us + extra_us;
   conversion_end_us_ = c.end_us;
   converting_ = true;
-  control_ = static_cast<std::uint8_t>(command | reg::kControlSco);
+  control_ = config_.implements_sco ? static_cast<std::uint8_t>(command | reg::kControlSco)
+                                     : command;
   last_ = c;
   return true;
 }

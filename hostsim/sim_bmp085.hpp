@@ -6,7 +6,9 @@
 //               conversion
 //   0xF4        control: 0x2E starts a temperature conversion, 0x34 + (oss << 6) a pressure
 //               conversion; reads back the value written, with SCO (bit 5) set until the
-//               conversion ends; other values are stored and start nothing
+//               conversion ends (a chip with implements_sco = false, as a BMP085 may be: the
+//               datasheet rev 1.3 documents only the EOC pin, reads back exactly the value
+//               written, bit 5 included, forever); other values are stored and start nothing
 //   0xF6..0xF8  result MSB, LSB, XLSB (UP << (8 - oss) over the three bytes; UT in MSB/LSB)
 // Reads and writes auto-increment the register pointer (the first written byte sets it).
 // A conversion ends at the datasheet's maximum time (4.5 ms temperature; 4.5/7.5/13.5/25.5 ms
@@ -37,6 +39,9 @@ struct SimBmp085Config {
   bool noise_enabled = true;
   NoiseParameters noise{};
   std::uint64_t noise_seed = 1;
+  // SCO (0xF4 bit 5) reads 1 while converting and 0 after, as the BMP180 datasheet documents.
+  // false: 0xF4 reads back the command written (every start command has bit 5 set).
+  bool implements_sco = true;
 };
 
 struct SimBmp085Counters {

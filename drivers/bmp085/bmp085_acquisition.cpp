@@ -100,6 +100,7 @@ void Bmp085::begin(std::uint32_t now_us) {
     transfer_active_ = false;
   }
   calibrated_ = false;
+  sco_confirmed_ = false;  // possibly another chip (power-cycled, replaced): learn it again
   have_temperature_ = false;
   have_last_up_ = false;
   same_up_count_ = 0;
@@ -372,6 +373,18 @@ void Bmp085::on_sco_read(std::uint32_t now_us) {
   const bool temperature = phase_ == Phase::temperature_check;
   attempts_failed_ = 0;
   if ((rx_[0] & bmp085_reg::kControlSco) == 0) {
+    // Every start command has bit 5 set (0x2E, 0x34 + (oss << 6)): a clear bit is the chip
+    // saying "done", so from now on it is believed when it says "still converting".
+    sco_confirmed_ = true;
+    phase_ = temperature ? Phase::temperature_read : Phase::pressure_read;
+    return;
+  }
+  if (!sco_confirmed_) {
+    // The BMP085 datasheet (rev 1.3) documents only the EOC pin; SCO is a BMP180 register
+    // bit. A chip that has never cleared it may simply read back the command written, so its
+    // bit 5 says nothing: the datasheet maximum conversion time has passed, which is what the
+    // datasheet promises the result by.
+    ++counters_.sco_unconfirmed;
     phase_ = temperature ? Phase::temperature_read : Phase::pressure_read;
     return;
   }

@@ -7,15 +7,22 @@
 //                     -> read 0xF6..0xF8 (UP)
 //
 // "wait" is a deadline: poll() returns at once and next_event_us() says when to call again.
-// No transfer is made to the chip while it converts. At the deadline the chip should be done;
-// the one-byte read of 0xF4 checks it (SCO, bit 5, is 1 while a conversion runs), because a
-// chip slower than the datasheet still holds the PREVIOUS result in 0xF6..0xF8, a plausible
-// wrong value. SCO = 1: the sample is flagged kLate, the chip is left alone for
+// No transfer is made to the chip while it converts. At the deadline (the datasheet's maximum
+// conversion time + margin) the chip is done by its datasheet, and the result is read. The
+// one-byte read of 0xF4 before it is a check for a chip slower than the datasheet, which still
+// holds the PREVIOUS result in 0xF6..0xF8, a plausible wrong value. It relies on SCO (0xF4 bit
+// 5, 1 while a conversion runs), which the BMP180 datasheet documents and the BMP085 datasheet
+// (rev 1.3) does not: a BMP085 may read back the command written (bit 5 set) forever. So SCO
+// is believed only once the chip has shown it implements it (a read of 0xF4 with bit 5 clear
+// at the end of a conversion; learned again at every begin()); until then the result is read
+// at the deadline whatever bit 5 says (counted in sco_unconfirmed). A chip that has shown SCO
+// and reads SCO = 1 at the deadline: the sample is flagged kLate, the chip is left alone for
 // kLateRecheckUs, and SCO is read again; a conversion that ends in time is delivered (kLate);
 // one that has not ended when the rest of the sample would no longer fit the period, or after
 // kMaxLateRechecks re-checks, ends the sample with kLate | kBusError (no data), never with the
-// stale result. An end_of_conversion() signal replaces the SCO read. Start-up (begin()) probes the chip id,
-// optionally soft-resets, and reads the calibration, with bounded retries, the same way.
+// stale result. An end_of_conversion() signal (the EOC pin, where the board wires it) replaces
+// the SCO read and ends the wait early. Start-up (begin()) probes the chip id, optionally
+// soft-resets, and reads the calibration, with bounded retries, the same way.
 #pragma once
 
 #include <cstdint>
@@ -91,6 +98,7 @@ struct Bmp085Counters {
   std::uint32_t calibration_failures = 0;
   std::uint32_t overruns = 0;
   std::uint32_t samples_lost = 0;    // delivered but never taken before the queue filled
+  std::uint32_t sco_unconfirmed = 0; // results read with SCO set, the chip not having shown SCO
 };
 
 enum class Bmp085State : std::uint8_t {
@@ -215,6 +223,8 @@ class Bmp085 {
   // The conversion being waited for: an EOC signal was seen (no SCO read needed), it has been
   // counted late, and how many SCO re-checks it has had.
   bool eoc_seen_ = false;
+  // The chip has cleared SCO at the end of a conversion: it implements the bit.
+  bool sco_confirmed_ = false;
   bool conversion_late_ = false;
   std::uint8_t late_rechecks_ = 0;
 

@@ -145,7 +145,11 @@ void FakeBmp085Bus::complete(std::uint32_t at_us) const {
     if (reg == 0xF4) {
       const_cast<FakeBmp085Bus*>(this)->sco_reads++;
       const bool busy = conversion_running_ && !reached(at_us, conversion_end_us_);
-      regs[0xF4] = static_cast<std::uint8_t>(busy ? (regs[0xF4] | 0x20u) : (regs[0xF4] & ~0x20u));
+      if (implements_sco) {
+        regs[0xF4] = static_cast<std::uint8_t>(busy ? (regs[0xF4] | 0x20u) : (regs[0xF4] & ~0x20u));
+      } else {
+        regs[0xF4] = conversion_cmd_;  // the command as written, bit 5 included, forever
+      }
     }
     for (std::uint8_t i = 0; i < t.read_length; ++i) {
       t.read_data[i] = regs[static_cast<std::uint8_t>(reg + i)];

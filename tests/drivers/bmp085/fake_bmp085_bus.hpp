@@ -53,6 +53,10 @@ class FakeBmp085Bus final : public bsp::I2cBus {
   // A chip slower than the datasheet: every conversion takes this much longer (0xF4 reads
   // SCO = 1 until it ends).
   std::uint32_t late_us = 0;
+  // SCO (0xF4 bit 5) clears when a conversion ends, as the BMP180 datasheet documents. false:
+  // a BMP085 whose 0xF4 reads back the command written (datasheet rev 1.3 documents only the
+  // EOC pin); every start command has bit 5 set, so it reads "converting" forever.
+  bool implements_sco = true;
   // As the real chip: while converting, 0xF6..0xF8 hold the PREVIOUS result (a plausible
   // stale value). false: they read 0xEE junk, which no test expects as a value.
   bool result_holds_previous = false;

@@ -513,12 +513,15 @@ TEST(Bmp085LateChip, FinishedLateConversionIsDeliveredFlaggedLate) {
 TEST(Bmp085LateChip, LateTemperatureAndPressureInOneSampleStillFit) {
   Rig rig;
   rig.bus.result_holds_previous = true;
-  rig.begin();
+  Bmp085Config c;
+  c.temperature_every_n = 1;
+  rig.begin(c);
+  expect_datasheet_value(rig.sample_at(kT0 + 20000));  // the chip shows SCO
   rig.bus.late_us = 2500;  // each conversion ends 2 ms after its deadline
   rig.bus.ut = 27900;
   rig.bus.up = 23901;
   const std::size_t n0 = rig.bus.log.size();
-  const std::uint32_t t = kT0 + 20000;
+  const std::uint32_t t = kT0 + 40000;
   const Bmp085Sample s = rig.sample_at(t);
   EXPECT_EQ(s.health, h::kLate);
   EXPECT_TRUE(s.temperature_fresh);
@@ -567,10 +570,14 @@ TEST(Bmp085LateChip, ConversionThatNeverEndsInThePeriodGivesNoData) {
 TEST(Bmp085LateChip, TemperatureThatNeverEndsGivesNoDataAndIsReadAgain) {
   Rig rig;
   rig.bus.result_holds_previous = true;
-  rig.begin();
+  Bmp085Config c;
+  c.temperature_every_n = 2;
+  rig.begin(c);
+  expect_datasheet_value(rig.sample_at(kT0 + 20000));  // temperature; the chip shows SCO
+  expect_datasheet_value(rig.sample_at(kT0 + 40000));  // pressure only
   rig.bus.late_us = 30000;
   const std::size_t n0 = rig.bus.log.size();
-  const std::uint32_t t = kT0 + 20000;
+  const std::uint32_t t = kT0 + 60000;
   const Bmp085Sample s = rig.sample_at(t);
   expect_no_data(s);
   EXPECT_EQ(s.health & (h::kLate | h::kBusError), h::kLate | h::kBusError);
@@ -582,7 +589,7 @@ TEST(Bmp085LateChip, TemperatureThatNeverEndsGivesNoDataAndIsReadAgain) {
   expect_transfer(log.back(), t + 14000, {0xF4}, 1);
   EXPECT_EQ(rig.bus.early_reads, 0);
   rig.bus.late_us = 0;
-  const Bmp085Sample s1 = rig.sample_at(kT0 + 40000);
+  const Bmp085Sample s1 = rig.sample_at(kT0 + 80000);  // due pressure only, but:
   EXPECT_TRUE(s1.temperature_fresh);  // the temperature is read again
   expect_datasheet_value(s1);
 }
@@ -592,14 +599,17 @@ TEST(Bmp085LateChip, ReChecksAreBoundedWhateverThePeriod) {
   rig.bus.result_holds_previous = true;
   Bmp085Config c;
   c.sample_period_us = 1000000;  // 1 Hz: the period alone would allow ~990 re-checks
+  c.temperature_every_n = 1;
   rig.begin(c);
+  expect_datasheet_value(rig.sample_at(kT0 + 1000000));  // the chip shows SCO
   rig.bus.late_us = 900000;
+  const int sco0 = rig.bus.sco_reads;
   const std::size_t n0 = rig.bus.log.size();
-  const Bmp085Sample s = rig.sample_at(kT0 + 1000000);
+  const Bmp085Sample s = rig.sample_at(kT0 + 2000000);
   expect_no_data(s);
   EXPECT_NE(s.health & h::kLate, 0);
   // The temperature conversion: the SCO read at the deadline and kMaxLateRechecks re-checks.
-  EXPECT_EQ(rig.bus.sco_reads, 1 + Bmp085::kMaxLateRechecks);
+  EXPECT_EQ(rig.bus.sco_reads - sco0, 1 + Bmp085::kMaxLateRechecks);
   EXPECT_EQ(rig.log_since(n0).size(), 1u + 1u + Bmp085::kMaxLateRechecks);
   EXPECT_EQ(rig.bus.early_reads, 0);
 }
@@ -614,6 +624,57 @@ TEST(Bmp085LateChip, EndOfConversionSignalNeedsNoScoRead) {
   rig.driver.end_of_conversion(t + 4600);
   rig.driver.poll(t + 4600);
   EXPECT_EQ(rig.bus.sco_reads, 0);
+}
+
+TEST(Bmp085LateChip, AChipWithoutScoIsReadAtTheDatasheetTime) {
+  // A BMP085 whose 0xF4 reads back the command written: bit 5 stays set. The datasheet (rev
+  // 1.3) promises the result by the maximum conversion time, so it is read then.
+  Rig rig;
+  rig.bus.implements_sco = false;
+  rig.bus.result_holds_previous = true;
+  rig.begin();
+  for (std::uint32_t k = 1; k <= 60; ++k) {
+    rig.bus.up = 23843 + k;
+    const std::size_t n0 = rig.bus.log.size();
+    const std::uint32_t t = kT0 + 20000 * k;
+    const Bmp085Sample s = rig.sample_at(t);
+    ASSERT_EQ(s.health, 0) << "sample " << k;
+    EXPECT_EQ(s.up, 23843 + k);
+    EXPECT_EQ(s.tag, k);
+    const auto log = rig.log_since(n0);
+    // Start, SCO read at the deadline (set: not believed), result at the same instant.
+    const std::size_t last = log.size() - 1;
+    expect_transfer(log[last], t + (k % 50 == 1 ? 10000 : 5000), {0xF6}, 3);  // UT every 50
+  }
+  EXPECT_EQ(rig.bus.early_reads, 0);
+  EXPECT_EQ(rig.bus.transfers_during_conversion(), 0);
+  EXPECT_EQ(rig.driver.counters().late_reads, 0u);
+  EXPECT_EQ(rig.driver.counters().bus_errors, 0u);
+  EXPECT_GE(rig.driver.counters().sco_unconfirmed, 60u);
+}
+
+TEST(Bmp085LateChip, ScoIsBelievedOnceTheChipHasClearedIt) {
+  // The same late conversion on a chip that has shown SCO (one healthy sample first) is
+  // waited for; on a chip that never cleared SCO it cannot be told from one without SCO.
+  Rig rig;
+  rig.bus.result_holds_previous = true;
+  rig.begin();
+  expect_datasheet_value(rig.sample_at(kT0 + 20000));
+  EXPECT_EQ(rig.driver.counters().sco_unconfirmed, 0u);
+  rig.bus.up = 23900;
+  rig.bus.late_us = 2500;
+  const Bmp085Sample s = rig.sample_at(kT0 + 40000);
+  EXPECT_EQ(s.health, h::kLate);
+  EXPECT_EQ(s.up, 23900u);
+  EXPECT_EQ(rig.bus.early_reads, 0);
+  // A new begin() (the chip may have been replaced) learns it again.
+  rig.bus.implements_sco = false;
+  rig.begin();
+  rig.bus.late_us = 0;
+  rig.bus.up = 23950;
+  const Bmp085Sample s1 = rig.sample_at(kT0 + 2000000);
+  EXPECT_EQ(s1.health & h::kNoData, 0);
+  EXPECT_EQ(s1.up, 23950u);
 }
 
 TEST(Bmp085Health, OverrunAbandonsTheSampleAndKeepsTheChipQuiet) {

@@ -87,6 +87,23 @@ TEST(SimBmp085, CustomCalibrationIsServed) {
   EXPECT_EQ(read_reg(rig.bus, kAddr, 0xD1), 0x02);
 }
 
+TEST(SimBmp085, AChipWithoutScoReadsBackTheCommandWritten) {
+  // implements_sco = false: a BMP085 of the kind datasheet rev 1.3 allows (only the EOC pin is
+  // documented). 0xF4 keeps the value written, bit 5 included, after the conversion ended;
+  // the result itself arrives at the datasheet time as on any chip.
+  SimBmp085Config config = Rig::quiet();
+  config.implements_sco = false;
+  Rig rig(config);
+  ASSERT_EQ(write_regs(rig.bus, kAddr, {0xF4, 0x34}), bsp::I2cStatus::ok);
+  EXPECT_EQ(read_reg(rig.bus, kAddr, 0xF4), 0x34);
+  rig.clock.advance_by(4500);
+  EXPECT_EQ(read_reg(rig.bus, kAddr, 0xF4), 0x34);  // bit 5 still set
+  rig.clock.advance_by(100000);
+  EXPECT_EQ(read_reg(rig.bus, kAddr, 0xF4), 0x34);
+  EXPECT_NE(rig.result24(), 0x800000u);  // the conversion did end
+  EXPECT_EQ(rig.chip.counters().pressure_conversions, 1u);
+}
+
 TEST(SimBmp085, TemperatureConversionSetsScoUntil4_5msAndEarlyReadsAreStale) {
   Rig rig;
   // Reset values of the result registers: 0x80 0x00 0x00.

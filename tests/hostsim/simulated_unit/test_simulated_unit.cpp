@@ -15,6 +15,7 @@
 #include "firmware/protocol/frame_decoder.hpp"
 #include "firmware/protocol/reply_message.hpp"
 #include "firmware/protocol/sample_message.hpp"
+#include "firmware/sample_flags.hpp"
 
 namespace wimu::hostsim {
 namespace {
@@ -164,6 +165,23 @@ TEST(SimulatedUnit, ASaveStallsTheUnitAsTheIapDoesAndNoIndexIsLostOrRepeated) {
   for (std::size_t i = 0; i < d.samples.size(); ++i) {
     ASSERT_EQ(d.samples[i].sample_index, i) << "position " << i;
   }
+}
+
+TEST(SimulatedUnit, AChipWithoutScoStreamsValidSamples) {
+  SimulatedUnitConfig config;
+  config.scenario = ScenarioKind::static_rest;
+  config.sensor.implements_sco = false;
+  SimulatedUnit unit(config);
+  unit.run_for_seconds(3.0);
+  const Decoded d = decode(unit.link().bytes());
+  ASSERT_GE(d.samples.size(), 149u);
+  for (const auto& s : d.samples) {
+    EXPECT_EQ(s.flags & (fw::sample_flags::kNoData | fw::sample_flags::kBusError |
+                         fw::sample_flags::kLate),
+              0)
+        << "sample " << s.sample_index;
+  }
+  EXPECT_EQ(unit.sensor().counters().stale_result_reads, 0u);
 }
 
 TEST(SimulatedUnit, FaultsReachTheBusAndTheUnitKeepsStreaming) {
