@@ -74,6 +74,10 @@ void Application::start(std::uint32_t now_us) {
   next_tick_us_ = now_us;
   tick_index_ = 0;
   started_ = true;
+  // A host that was receiving when the unit reset may hold the cut end of a frame: a lone
+  // delimiter closes it, so the first frame of this run (the info frame with the reset cause)
+  // is not joined to it and lost with it.
+  link_.send_delimiter();
   emit_info();
   if (services_.reset.cause == ResetCause::fault) {
     emit_event(protocol::EventCode::fault_reset, services_.reset.fault_pc, 0);

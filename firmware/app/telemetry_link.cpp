@@ -1,5 +1,6 @@
 #include "firmware/app/telemetry_link.hpp"
 
+#include "firmware/protocol/cobs.hpp"
 #include "firmware/protocol/sample_message.hpp"
 
 namespace wimu::fw {
@@ -47,6 +48,14 @@ bool TelemetryLink::send_event(const protocol::EventMessage& message) {
 
 bool TelemetryLink::send_reply(const protocol::ReplyMessage& message) {
   return write_frame(protocol::encode_reply_frame(sequence_, message, buffer_, sizeof buffer_));
+}
+
+bool TelemetryLink::send_delimiter() {
+  const std::uint8_t delimiter = protocol::kFrameDelimiter;
+  if (stream_.write_space() < 1) {
+    return false;
+  }
+  return stream_.write(&delimiter, 1) == 1;
 }
 
 bool TelemetryLink::take_dropped_flag() {

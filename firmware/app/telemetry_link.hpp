@@ -24,6 +24,10 @@ class TelemetryLink {
   bool send_info(const protocol::InfoMessage& message);
   bool send_event(const protocol::EventMessage& message);
   bool send_reply(const protocol::ReplyMessage& message);
+  // A lone frame delimiter (an empty frame, which receivers ignore): ends whatever partial
+  // frame a receiver holds. It is not a frame: no sequence number, not counted if it does not
+  // fit.
+  bool send_delimiter();
 
   [[nodiscard]] std::uint32_t frames_dropped() const { return frames_dropped_; }
   // True once after frames were dropped (for the next sample's flags).

@@ -222,6 +222,22 @@ TEST(Application, AFlashSaveStallSendsEveryIndexOnceAndInOrder) {
   EXPECT_EQ(d.samples.back().flags & sample_flags::kNoData, 0);
 }
 
+TEST(Application, TheFirstByteAfterAResetIsAFrameDelimiter) {
+  // A host that was receiving when the unit reset holds a cut frame: the delimiter ends it, so
+  // the unit's first frame (the info frame with the reset cause) is decoded on its own.
+  UnitHarness unit;
+  unit.make_app(ResetCause::fault);
+  const std::vector<std::uint8_t> cut{0x05, 0x11, 0x22};  // the tail of the previous run
+  unit.link_.write(cut.data(), cut.size());
+  unit.run_until(kSecondUs);
+  ASSERT_GT(unit.link_.sent().size(), cut.size());
+  EXPECT_EQ(unit.link_.sent()[cut.size()], 0x00);
+  const Decoded d = unit.decoded();
+  ASSERT_FALSE(d.infos.empty());
+  EXPECT_EQ(d.order.front().type, protocol::MessageType::info);
+  EXPECT_EQ(d.infos.front().reset.cause, ResetCause::fault);
+}
+
 TEST(Application, AnEventIsLabelledWithTheSampleItConcernsAndFollowsIt) {
   // The reading freezes at 2 s; the driver flags the 50th identical UP as stuck.
   UnitHarness unit(true, "frozen=2:3");
