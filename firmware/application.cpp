@@ -60,7 +60,9 @@ void Application::start(std::uint32_t now_us) {
     sensor_.configure(sensor_config(settings_));
     pipeline_.configure(pipeline_config(settings_));
   }
-  if (settings_source_ == settings::SettingsSource::defaults && loaded.bad_slots > 0) {
+  // No valid record in use (a blank flash, a corrupt one, or a record the unit refused): the
+  // samples and an event say so, as docs/protocol.md promises.
+  if (settings_source_ == settings::SettingsSource::defaults) {
     persistent_flags_ |= sample_flags::kSettingsDefault;
   }
   if (services_.reset.cause == ResetCause::fault ||
@@ -85,7 +87,8 @@ void Application::start(std::uint32_t now_us) {
     emit_event(protocol::EventCode::watchdog_reset, 0, 0);
   }
   if ((persistent_flags_ & sample_flags::kSettingsDefault) != 0) {
-    emit_event(protocol::EventCode::settings_defaults, 0, 0);
+    // detail: the bad slots found (0: the flash holds no record at all, e.g. never saved).
+    emit_event(protocol::EventCode::settings_defaults, loaded.bad_slots, 0);
   }
   sensor_.begin(now_us);
 }

@@ -22,7 +22,7 @@ inline constexpr std::uint16_t kOverrun = drivers::bmp085_health::kOverrun;     
 inline constexpr std::uint16_t kRelativeNotValid = 1u << 10;  // bias capture not complete yet
 inline constexpr std::uint16_t kTemperatureFresh = 1u << 11;  // UT was read in this sample
 inline constexpr std::uint16_t kFramesDropped = 1u << 12;     // telemetry frames were dropped since the last sample
-inline constexpr std::uint16_t kSettingsDefault = 1u << 13;   // stored settings unreadable: defaults in use
+inline constexpr std::uint16_t kSettingsDefault = 1u << 13;   // no valid stored record in use: defaults
 inline constexpr std::uint16_t kFaultRecovered = 1u << 14;    // the unit restarted after a fault or watchdog reset
 inline constexpr std::uint16_t kNoData = 1u << 15;            // temperature, pressure and altitudes are not valid
 

@@ -302,6 +302,35 @@ TEST(Application, ASensorFaultEventIsLabelledWithTheFaultySample) {
   EXPECT_TRUE(found);
 }
 
+TEST(Application, ABlankSettingsFlashIsReportedAsDefaults) {
+  // Nothing was ever saved: no valid record is in use, so the unit says so like it does for a
+  // corrupt slot (docs/protocol.md, "Settings in flash").
+  UnitHarness unit;
+  unit.run_until(kSecondUs);
+  const Decoded d = unit.decoded();
+  ASSERT_FALSE(d.infos.empty());
+  EXPECT_EQ(d.infos.front().settings_source, settings::SettingsSource::defaults);
+  ASSERT_FALSE(d.samples.empty());
+  for (const auto& s : d.samples) {
+    EXPECT_NE(s.flags & sample_flags::kSettingsDefault, 0) << "sample " << s.sample_index;
+  }
+  bool event = false;
+  for (const auto& e : d.events) event |= e.code == protocol::EventCode::settings_defaults;
+  EXPECT_TRUE(event);
+
+  // Once saved, the record is in use: the flag goes, and stays gone after a reboot.
+  unit.send_command(1, protocol::make_save_settings());
+  unit.run_until(2 * kSecondUs);
+  unit.make_app();
+  const std::size_t before = unit.decoded().samples.size();
+  unit.run_until(3 * kSecondUs);
+  const Decoded after = unit.decoded();
+  ASSERT_GT(after.samples.size(), before);
+  for (std::size_t i = before; i < after.samples.size(); ++i) {
+    EXPECT_EQ(after.samples[i].flags & sample_flags::kSettingsDefault, 0);
+  }
+}
+
 TEST(Application, AWatchdogResetIsReportedAndFlagged) {
   UnitHarness unit;
   unit.make_app(ResetCause::watchdog);
