@@ -55,6 +55,13 @@ SampleRecord SamplePipeline::process(std::uint32_t sample_index, const RawSample
   }
   record.temperature_dc = temperature_.temperature_dc;
   record.pressure_pa = pressure_pa;
+  if ((raw.health & kSuspectHealth) != 0) {
+    // The driver knows this reading is not the air's (see kSuspectHealth): sent as computed
+    // (a replay checks it) but flagged as no data, with no altitude, and kept out of the
+    // filters so it cannot pull the relative altitude after the fault ends.
+    record.flags |= sample_flags::kNoData | sample_flags::kRelativeNotValid;
+    return record;
+  }
   finish(record);
   return record;
 }

@@ -12,6 +12,7 @@
 #include "drivers/bmp085/bmp085_compensation.hpp"
 #include "dsp/method_chain.hpp"
 #include "firmware/app/sample_record.hpp"
+#include "firmware/sample_flags.hpp"
 
 namespace wimu::fw {
 
@@ -27,6 +28,14 @@ struct RawSample {
   std::uint8_t oss = 0;
   std::uint16_t health = 0;  // driver bits (sample_flags 0..9); kNoData-class bits mean no reading
 };
+
+// Driver health bits that make a sample suspect: the reading was acquired without a bus error
+// but the driver knows it does not follow the air. kStuck: UP has been identical for the
+// driver's stuck_after_samples samples (a frozen ADC or a stale result register). A suspect
+// sample gets kNoData | kRelativeNotValid, altitude and relative altitude 0, and does not feed
+// the moving average, the whitening filter or the bias capture. kLate alone is not suspect (a
+// late but finished conversion, read after its SCO or EOC said done), nor is kRetried.
+inline constexpr std::uint16_t kSuspectHealth = sample_flags::kStuck;
 
 // The chip's specified operating range (datasheet table 1): a compensated value outside it is
 // reported, never used as an altitude.

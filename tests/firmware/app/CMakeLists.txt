@@ -1,1 +1,2 @@
 wimu_gtest(test_application SOURCES test_application.cpp LIBS wimu_app wimu_hostsim)
+wimu_gtest(test_sample_pipeline SOURCES test_sample_pipeline.cpp LIBS wimu_app)

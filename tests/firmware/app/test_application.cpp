@@ -331,6 +331,24 @@ TEST(Application, ABlankSettingsFlashIsReportedAsDefaults) {
   }
 }
 
+TEST(Application, AStuckSampleIsNotPresentedAsValidAndFeedsNoFilter) {
+  UnitHarness unit(true, "frozen=2:3");
+  unit.run_until(6 * kSecondUs);
+  const Decoded d = unit.decoded();
+  std::size_t stuck = 0;
+  for (const auto& s : d.samples) {
+    if ((s.flags & sample_flags::kStuck) == 0) continue;
+    ++stuck;
+    EXPECT_NE(s.flags & sample_flags::kNoData, 0) << "sample " << s.sample_index;
+    EXPECT_NE(s.flags & sample_flags::kRelativeNotValid, 0) << "sample " << s.sample_index;
+    EXPECT_EQ(s.altitude_q16_m, 0) << "sample " << s.sample_index;
+    EXPECT_EQ(s.relative_q16_m, 0) << "sample " << s.sample_index;
+  }
+  EXPECT_GE(stuck, 50u);
+  // After the freeze the stream is valid again.
+  EXPECT_EQ(d.samples.back().flags & (sample_flags::kNoData | sample_flags::kStuck), 0);
+}
+
 TEST(Application, AWatchdogResetIsReportedAndFlagged) {
   UnitHarness unit;
   unit.make_app(ResetCause::watchdog);
