@@ -32,8 +32,6 @@ SimulatedUnit::SimulatedUnit(const SimulatedUnitConfig& config, bsp::ByteStream*
     bus_.set_faults(&config_.faults, DeterministicRng::derive_seed(config.seed, kFaultStream));
   }
   bus_.attach(SimBmp085::kAddress7, sensor_);
-  // A save stalls the unit for the erase and program times, as the IAP calls do on the board.
-  flash_.attach_clock(&clock_);
   bsp::ByteStream* link = external_link_ != nullptr ? external_link_ : &link_;
   fw::BoardServices services{bus_, *link, clock_, flash_};
   services.reset.cause = config.reset_cause;
@@ -65,6 +63,10 @@ void SimulatedUnit::pace(std::uint64_t t_us) {
 
 void SimulatedUnit::run_until(std::uint64_t t_us) {
   if (!started_) {
+    // From boot on, a save stalls the unit for the erase and program times, as the IAP calls
+    // do on the board. Settings written before (a configured unit, `wimu sim`) are the
+    // factory's, and take none of the unit's time.
+    flash_.attach_clock(&clock_);
     next_truth_us_ = clock_.now_us64();
     app_->start(clock_.now_us());
     started_ = true;

@@ -2,8 +2,8 @@
 // (firmware/application.hpp) unchanged, on a board made of
 //   a virtual clock (starts at 0 us: simulated time = time since power-on),
 //   a simulated I2C bus with the simulated BMP085 walking a scenario (+ noise, + faults),
-//   the simulated flash for its settings (hostsim/sim_flash.hpp), which stalls the clock for
-//   each erase and program as the LPC1768's IAP calls stall the CPU,
+//   the simulated flash for its settings (hostsim/sim_flash.hpp), which from boot on stalls
+//   the clock for each erase and program as the LPC1768's IAP calls stall the CPU,
 //   a link: by default a RecordingLink (every byte recorded / copied to a file, timed command
 //   bytes fed in), or a caller's ByteStream such as a PtyLink.
 // run_until() is an event loop: next = app.run(now); the clock then jumps to the earliest of
