@@ -29,6 +29,7 @@
 #include "bsp/mps2-an385/virtual_clock.hpp"
 #include "firmware/application.hpp"
 #include "firmware/protocol/command.hpp"
+#include "firmware/settings/settings_store.hpp"
 
 namespace mps2 = wimu::bsp::mps2;
 
@@ -113,6 +114,18 @@ int main() {
     uart.preload_input(command_frame, length);
   }
 
+  // A configured unit, as the recorded one was (`wimu sim` stores its settings before the unit
+  // boots): a blank store would rightly flag every sample kSettingsDefault, which the trace's
+  // samples do not carry. The defaults are stored; a method= argument then changes them the
+  // way a host would.
+  {
+    static wimu::fw::settings::SettingsStore provisioning{settings_store};
+    if (provisioning.save(wimu::fw::settings::Settings{}) !=
+        wimu::fw::settings::StoreStatus::ok) {
+      mps2::semihosting_write0("mps2-an385: could not store the settings\n");
+      return mps2::kExitFailure;
+    }
+  }
   static mps2::RecordedBus bus{trace};
   static const wimu::fw::BoardServices services{bus.i2c(), uart, virtual_clock, settings_store};
   static wimu::fw::Application app{services};
