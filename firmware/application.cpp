@@ -98,7 +98,7 @@ std::uint32_t Application::run(std::uint32_t now_us) {
     start(now_us);
   }
   receive_commands();
-  sensor_.poll(now_us);
+  poll_sensor(now_us);
   take_samples();
   // Ticks are absolute (start + k * period), so a late run() never shifts the grid. A run()
   // that comes more than a period late (the CPU stalled, e.g. in a flash erase) handles each
@@ -107,7 +107,7 @@ std::uint32_t Application::run(std::uint32_t now_us) {
   while (bsp::time_reached(now_us, next_tick_us_)) {
     on_tick(now_us);
     next_tick_us_ += settings::kSamplePeriodUs;
-    sensor_.poll(now_us);
+    poll_sensor(now_us);
     take_samples();
   }
   std::uint32_t wake_us = next_tick_us_;
@@ -176,6 +176,16 @@ void Application::on_tick(std::uint32_t now_us) {
                    : protocol::EventCode::sensor_probe_failed,
                failed_init, index);
   }
+}
+
+void Application::poll_sensor(std::uint32_t now_us) {
+  // The driver takes the EOC level only while it waits for a conversion that it started and
+  // saw acknowledged, so a level left high by the previous conversion is never taken for this
+  // one (the pin goes low as the new conversion starts).
+  if (services_.bmp085_eoc != nullptr && services_.bmp085_eoc->high()) {
+    sensor_.end_of_conversion(now_us);
+  }
+  sensor_.poll(now_us);
 }
 
 void Application::take_samples() {

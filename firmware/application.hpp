@@ -55,6 +55,7 @@ class Application {
  private:
   void on_tick(std::uint32_t now_us);
   void take_samples();
+  void poll_sensor(std::uint32_t now_us);
   void on_sample(const drivers::Bmp085Sample& sample);
   void emit_sample(const SampleRecord& record);
   void emit_info();

@@ -8,6 +8,7 @@
 #include "bsp/byte_stream.hpp"
 #include "bsp/can_bus.hpp"
 #include "bsp/clock.hpp"
+#include "bsp/digital_input.hpp"
 #include "bsp/i2c_bus.hpp"
 #include "bsp/nv_store.hpp"
 
@@ -44,6 +45,11 @@ struct BoardServices {
   const bsp::Clock& clock;
   bsp::NvStore& settings_store;
   bsp::CanBus* can = nullptr;   // optional second telemetry output
+  // The BMP085's EOC output, where the board wires it (datasheet rev 1.3: high once a
+  // conversion has ended, low while one runs); nullptr = not wired. With it a result is read
+  // when the chip says done instead of at the datasheet's maximum time. The board also makes
+  // its rising edge wake the CPU, or it is only seen at the next wake-up.
+  const bsp::DigitalInput* bmp085_eoc = nullptr;
   ResetReport reset{};
   BuildInfo build{};
 };

@@ -43,6 +43,7 @@ struct SimulatedUnitConfig {
   fw::ResetCause reset_cause = fw::ResetCause::power_on;
   fw::BuildInfo build{};
   bsp::CanBus* can = nullptr;   // the unit's CAN output (not owned; nullptr = none)
+  bool eoc_wired = false;       // the chip's EOC output reaches the unit (BoardServices)
   bool realtime = false;        // pace simulated time against the wall clock
   double realtime_speed = 1.0;  // simulated seconds per wall second
 };
@@ -82,11 +83,22 @@ class SimulatedUnit {
   void write_truth_before(std::uint64_t t_us);
   void pace(std::uint64_t t_us);
 
+  // The chip's EOC pin: high unless a conversion runs.
+  class EocPin final : public bsp::DigitalInput {
+   public:
+    explicit EocPin(const SimBmp085& chip) : chip_(chip) {}
+    [[nodiscard]] bool high() const override { return !chip_.converting(); }
+
+   private:
+    const SimBmp085& chip_;
+  };
+
   SimulatedUnitConfig config_;
   VirtualClock clock_{0};
   Scenario scenario_;
   SimBmp085 sensor_;
   SimI2cBus bus_;
+  EocPin eoc_{sensor_};
   SimFlash flash_{};
   RecordingLink link_;
   bsp::ByteStream* external_link_;

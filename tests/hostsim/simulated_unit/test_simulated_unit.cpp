@@ -184,6 +184,33 @@ TEST(SimulatedUnit, AChipWithoutScoStreamsValidSamples) {
   EXPECT_EQ(unit.sensor().counters().stale_result_reads, 0u);
 }
 
+TEST(SimulatedUnit, WithEocWiredTheResultIsReadWhenTheChipSaysDone) {
+  // The same chip without SCO, once with its EOC pin wired: every conversion then needs no
+  // 0xF4 read, and every sample is still valid.
+  SimulatedUnitConfig config;
+  config.scenario = ScenarioKind::static_rest;
+  config.sensor.implements_sco = false;
+  SimulatedUnit polled(config);
+  config.eoc_wired = true;
+  SimulatedUnit wired(config);
+  polled.run_until(3000000);
+  wired.run_until(3000000);
+  const Decoded d = decode(wired.link().bytes());
+  ASSERT_GE(d.samples.size(), 149u);
+  for (const auto& s : d.samples) {
+    EXPECT_EQ(s.flags & (fw::sample_flags::kNoData | fw::sample_flags::kLate), 0)
+        << "sample " << s.sample_index;
+  }
+  const std::uint32_t conversions = wired.sensor().counters().temperature_conversions +
+                                    wired.sensor().counters().pressure_conversions;
+  ASSERT_EQ(conversions, polled.sensor().counters().temperature_conversions +
+                             polled.sensor().counters().pressure_conversions);
+  EXPECT_EQ(wired.bus().counters().transfers + conversions, polled.bus().counters().transfers);
+  EXPECT_EQ(wired.sensor().counters().traffic_during_conversion, 0u);
+  EXPECT_EQ(wired.sensor().counters().stale_result_reads, 0u);
+  EXPECT_EQ(wired.app().sensor().counters().sco_unconfirmed, 0u);
+}
+
 TEST(SimulatedUnit, FaultsReachTheBusAndTheUnitKeepsStreaming) {
   SimulatedUnitConfig config;
   config.scenario = ScenarioKind::static_rest;
