@@ -37,6 +37,7 @@ SimulatedUnit::SimulatedUnit(const SimulatedUnitConfig& config, bsp::ByteStream*
   services.reset.cause = config.reset_cause;
   services.build = config.build;
   services.can = config.can;
+  if (config.eoc_wired) services.bmp085_eoc = &eoc_;
   app_ = std::make_unique<fw::Application>(services);
 }
 
@@ -63,6 +64,10 @@ void SimulatedUnit::pace(std::uint64_t t_us) {
 
 void SimulatedUnit::run_until(std::uint64_t t_us) {
   if (!started_) {
+    // From boot on, a save stalls the unit for the erase and program times, as the IAP calls
+    // do on the board. Settings written before (a configured unit, `wimu sim`) are the
+    // factory's, and take none of the unit's time.
+    flash_.attach_clock(&clock_);
     next_truth_us_ = clock_.now_us64();
     app_->start(clock_.now_us());
     started_ = true;

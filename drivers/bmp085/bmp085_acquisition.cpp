@@ -100,6 +100,7 @@ void Bmp085::begin(std::uint32_t now_us) {
     transfer_active_ = false;
   }
   calibrated_ = false;
+  sco_confirmed_ = false;  // possibly another chip (power-cycled, replaced): learn it again
   have_temperature_ = false;
   have_last_up_ = false;
   same_up_count_ = 0;
@@ -112,7 +113,7 @@ void Bmp085::begin(std::uint32_t now_us) {
   poll(now_us);
 }
 
-void Bmp085::start_sample(std::uint32_t now_us) {
+void Bmp085::start_sample(std::uint32_t now_us, std::uint32_t tag) {
   if (state_ == Bmp085State::sampling) {
     // The previous sample did not finish in its period: abandon it, delivered as an overrun.
     if (transfer_active_) {
@@ -130,6 +131,7 @@ void Bmp085::start_sample(std::uint32_t now_us) {
   if (state_ != Bmp085State::ready) {
     // Not probed or not calibrated (or still starting up): a sample that says so at once.
     Bmp085Sample not_ready;
+    not_ready.tag = tag;
     not_ready.oss = config_.oss;
     not_ready.health = static_cast<std::uint16_t>(
         bmp085_health::kNotReady |
@@ -139,6 +141,7 @@ void Bmp085::start_sample(std::uint32_t now_us) {
   }
 
   sample_ = Bmp085Sample{};
+  sample_.tag = tag;
   sample_oss_ = config_.oss;
   sample_start_us_ = now_us;
   sample_.oss = sample_oss_;
@@ -370,6 +373,18 @@ void Bmp085::on_sco_read(std::uint32_t now_us) {
   const bool temperature = phase_ == Phase::temperature_check;
   attempts_failed_ = 0;
   if ((rx_[0] & bmp085_reg::kControlSco) == 0) {
+    // Every start command has bit 5 set (0x2E, 0x34 + (oss << 6)): a clear bit is the chip
+    // saying "done", so from now on it is believed when it says "still converting".
+    sco_confirmed_ = true;
+    phase_ = temperature ? Phase::temperature_read : Phase::pressure_read;
+    return;
+  }
+  if (!sco_confirmed_) {
+    // The BMP085 datasheet (rev 1.3) documents only the EOC pin; SCO is a BMP180 register
+    // bit. A chip that has never cleared it may simply read back the command written, so its
+    // bit 5 says nothing: the datasheet maximum conversion time has passed, which is what the
+    // datasheet promises the result by.
+    ++counters_.sco_unconfirmed;
     phase_ = temperature ? Phase::temperature_read : Phase::pressure_read;
     return;
   }
@@ -571,17 +586,35 @@ void Bmp085::finish_sample(std::uint32_t /*now_us*/) {
 }
 
 void Bmp085::deliver(const Bmp085Sample& sample) {
-  delivered_ = sample;
-  if (delivered_.health & bmp085_health::kNoData) {
-    delivered_.reading.temperature_dc = kInvalidReading;
-    delivered_.reading.pressure_pa = kInvalidReading;
+  if (delivered_count_ == kDeliveryQueueLength) {
+    // A caller that does not take its samples loses the oldest, counted.
+    delivered_first_ = static_cast<std::uint8_t>((delivered_first_ + 1) % kDeliveryQueueLength);
+    --delivered_count_;
+    ++counters_.samples_lost;
   }
-  sample_available_ = true;
+  Bmp085Sample& slot =
+      delivered_[(delivered_first_ + delivered_count_) % kDeliveryQueueLength];
+  slot = sample;
+  if (slot.health & bmp085_health::kNoData) {
+    slot.reading.temperature_dc = kInvalidReading;
+    slot.reading.pressure_pa = kInvalidReading;
+  }
+  ++delivered_count_;
 }
 
 Bmp085Sample Bmp085::take_sample() {
-  sample_available_ = false;
-  return delivered_;
+  if (delivered_count_ == 0) {
+    // Nothing delivered (a caller's error): answered with a sample that carries no data.
+    Bmp085Sample none;
+    none.health = bmp085_health::kNotReady;
+    none.reading.temperature_dc = kInvalidReading;
+    none.reading.pressure_pa = kInvalidReading;
+    return none;
+  }
+  const Bmp085Sample sample = delivered_[delivered_first_];
+  delivered_first_ = static_cast<std::uint8_t>((delivered_first_ + 1) % kDeliveryQueueLength);
+  --delivered_count_;
+  return sample;
 }
 
 }  // namespace wimu::drivers

@@ -7,15 +7,22 @@
 //                     -> read 0xF6..0xF8 (UP)
 //
 // "wait" is a deadline: poll() returns at once and next_event_us() says when to call again.
-// No transfer is made to the chip while it converts. At the deadline the chip should be done;
-// the one-byte read of 0xF4 checks it (SCO, bit 5, is 1 while a conversion runs), because a
-// chip slower than the datasheet still holds the PREVIOUS result in 0xF6..0xF8, a plausible
-// wrong value. SCO = 1: the sample is flagged kLate, the chip is left alone for
+// No transfer is made to the chip while it converts. At the deadline (the datasheet's maximum
+// conversion time + margin) the chip is done by its datasheet, and the result is read. The
+// one-byte read of 0xF4 before it is a check for a chip slower than the datasheet, which still
+// holds the PREVIOUS result in 0xF6..0xF8, a plausible wrong value. It relies on SCO (0xF4 bit
+// 5, 1 while a conversion runs), which the BMP180 datasheet documents and the BMP085 datasheet
+// (rev 1.3) does not: a BMP085 may read back the command written (bit 5 set) forever. So SCO
+// is believed only once the chip has shown it implements it (a read of 0xF4 with bit 5 clear
+// at the end of a conversion; learned again at every begin()); until then the result is read
+// at the deadline whatever bit 5 says (counted in sco_unconfirmed). A chip that has shown SCO
+// and reads SCO = 1 at the deadline: the sample is flagged kLate, the chip is left alone for
 // kLateRecheckUs, and SCO is read again; a conversion that ends in time is delivered (kLate);
 // one that has not ended when the rest of the sample would no longer fit the period, or after
 // kMaxLateRechecks re-checks, ends the sample with kLate | kBusError (no data), never with the
-// stale result. An end_of_conversion() signal replaces the SCO read. Start-up (begin()) probes the chip id,
-// optionally soft-resets, and reads the calibration, with bounded retries, the same way.
+// stale result. An end_of_conversion() signal (the EOC pin, where the board wires it) replaces
+// the SCO read and ends the wait early. Start-up (begin()) probes the chip id, optionally
+// soft-resets, and reads the calibration, with bounded retries, the same way.
 #pragma once
 
 #include <cstdint>
@@ -71,6 +78,7 @@ inline constexpr std::uint16_t kNoData = kBusError | kNotReady | kCalibrationInv
 inline constexpr std::int32_t kInvalidReading = INT32_MIN;
 
 struct Bmp085Sample {
+  std::uint32_t tag = 0;             // the caller's label given to start_sample() (a sample index)
   std::uint16_t ut = 0;              // raw temperature in force for this sample
   std::uint32_t up = 0;              // raw pressure, already >> (8 - oss)
   std::uint8_t oss = 0;
@@ -89,6 +97,8 @@ struct Bmp085Counters {
   std::uint32_t probe_failures = 0;
   std::uint32_t calibration_failures = 0;
   std::uint32_t overruns = 0;
+  std::uint32_t samples_lost = 0;    // delivered but never taken before the queue filled
+  std::uint32_t sco_unconfirmed = 0; // results read with SCO set, the chip not having shown SCO
 };
 
 enum class Bmp085State : std::uint8_t {
@@ -111,9 +121,11 @@ class Bmp085 {
 
   // Starts probe + calibration; progress through poll(). state() ends in ready or idle.
   void begin(std::uint32_t now_us);
-  // At each tick: starts the conversions for one sample. If the previous sample has not
-  // finished, it is abandoned and delivered flagged kOverrun.
-  void start_sample(std::uint32_t now_us);
+  // At each tick: starts the conversions for one sample, labelled `tag` (the sample it comes
+  // back with carries it). If the previous sample has not finished, it is abandoned first and
+  // delivered flagged kOverrun with its own tag: the two may then both be waiting to be taken
+  // (a new sample can end at once, e.g. on an address NACK).
+  void start_sample(std::uint32_t now_us, std::uint32_t tag);
   // Advances the state machine; call on every event (timer, I2C completion).
   void poll(std::uint32_t now_us);
   // The next time poll() has something to do; only meaningful while busy().
@@ -138,8 +150,10 @@ class Bmp085 {
   // At most this many re-checks per conversion, whatever the sample period.
   static constexpr std::uint8_t kMaxLateRechecks = 16;
 
-  // A finished sample, once per start_sample().
-  [[nodiscard]] bool sample_available() const { return sample_available_; }
+  // Finished samples, one per start_sample(), oldest first. Up to kDeliveryQueueLength wait
+  // to be taken; the caller takes them all after each start_sample() and poll().
+  static constexpr std::uint8_t kDeliveryQueueLength = 2;
+  [[nodiscard]] bool sample_available() const { return delivered_count_ > 0; }
   Bmp085Sample take_sample();
 
   [[nodiscard]] Bmp085State state() const { return state_; }
@@ -187,7 +201,6 @@ class Bmp085 {
   Bmp085Config config_{};
   Bmp085State state_ = Bmp085State::idle;
   bool calibrated_ = false;
-  bool sample_available_ = false;
   std::uint32_t next_event_us_ = 0;
   Bmp085Calibration calibration_{};
   Bmp085Counters counters_{};
@@ -210,12 +223,16 @@ class Bmp085 {
   // The conversion being waited for: an EOC signal was seen (no SCO read needed), it has been
   // counted late, and how many SCO re-checks it has had.
   bool eoc_seen_ = false;
+  // The chip has cleared SCO at the end of a conversion: it implements the bit.
+  bool sco_confirmed_ = false;
   bool conversion_late_ = false;
   std::uint8_t late_rechecks_ = 0;
 
   // The sample being acquired and what persists between samples.
   Bmp085Sample sample_{};
-  Bmp085Sample delivered_{};
+  Bmp085Sample delivered_[kDeliveryQueueLength] = {};
+  std::uint8_t delivered_first_ = 0;
+  std::uint8_t delivered_count_ = 0;
   std::uint8_t sample_oss_ = 0;
   std::uint32_t sample_start_us_ = 0;  // the tick of the sample being acquired
   bool temperature_due_ = false;

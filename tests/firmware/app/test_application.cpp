@@ -2,6 +2,7 @@
 // sensor, commands, settings persistence, a full link, and faults.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <set>
 
 #include "firmware/sample_flags.hpp"
@@ -195,6 +196,157 @@ TEST(Application, BusFaultsAreFlaggedNeverPlausibleAndRecovered) {
   }
   EXPECT_TRUE(fault_event);
   EXPECT_TRUE(recovered);
+}
+
+TEST(Application, AFlashSaveStallSendsEveryIndexOnceAndInOrder) {
+  // The save's erase + program stall the CPU for about 106 ms (hostsim/sim_flash.hpp, from
+  // the LPC1768 datasheet): a sample is in flight and five ticks go by unserved.
+  UnitHarness unit;
+  unit.run_until(kSecondUs + 3000);  // sample 50's temperature conversion is running
+  unit.send_command(1, protocol::make_save_settings());
+  unit.run_until(3 * kSecondUs);
+  EXPECT_GE(unit.flash_.stalled_us(), 100000u);
+  const Decoded d = unit.decoded();
+  ASSERT_EQ(d.replies.size(), 1u);
+  EXPECT_EQ(d.replies[0].status, protocol::ReplyStatus::ok);
+  ASSERT_GE(d.samples.size(), 149u);
+  std::size_t overruns = 0;
+  for (std::size_t i = 0; i < d.samples.size(); ++i) {
+    ASSERT_EQ(d.samples[i].sample_index, i) << "position " << i;
+    if ((d.samples[i].flags & sample_flags::kOverrun) != 0) {
+      ++overruns;
+      EXPECT_NE(d.samples[i].flags & sample_flags::kNoData, 0) << "sample " << i;
+    }
+  }
+  EXPECT_GE(overruns, 1u);  // the stall was seen, and said so
+  EXPECT_EQ(d.samples.back().flags & sample_flags::kNoData, 0);
+}
+
+TEST(Application, TheFirstByteAfterAResetIsAFrameDelimiter) {
+  // A host that was receiving when the unit reset holds a cut frame: the delimiter ends it, so
+  // the unit's first frame (the info frame with the reset cause) is decoded on its own.
+  UnitHarness unit;
+  unit.make_app(ResetCause::fault);
+  const std::vector<std::uint8_t> cut{0x05, 0x11, 0x22};  // the tail of the previous run
+  unit.link_.write(cut.data(), cut.size());
+  unit.run_until(kSecondUs);
+  ASSERT_GT(unit.link_.sent().size(), cut.size());
+  EXPECT_EQ(unit.link_.sent()[cut.size()], 0x00);
+  const Decoded d = unit.decoded();
+  ASSERT_FALSE(d.infos.empty());
+  EXPECT_EQ(d.order.front().type, protocol::MessageType::info);
+  EXPECT_EQ(d.infos.front().reset.cause, ResetCause::fault);
+}
+
+TEST(Application, AnEventIsLabelledWithTheSampleItConcernsAndFollowsIt) {
+  // The reading freezes at 2 s; the driver flags the 50th identical UP as stuck.
+  UnitHarness unit(true, "frozen=2:3");
+  unit.run_until(5 * kSecondUs);
+  const Decoded d = unit.decoded();
+  std::optional<std::uint32_t> first_stuck;
+  for (const auto& s : d.samples) {
+    if ((s.flags & sample_flags::kStuck) != 0) {
+      first_stuck = s.sample_index;
+      break;
+    }
+  }
+  ASSERT_TRUE(first_stuck.has_value());
+  std::optional<std::size_t> event_at, sample_at;
+  for (std::size_t i = 0; i < d.order.size(); ++i) {
+    if (d.order[i].type == protocol::MessageType::sample &&
+        d.order[i].sample_index == *first_stuck && !sample_at) {
+      sample_at = i;
+    }
+  }
+  std::size_t event_index = 0;
+  for (std::size_t i = 0; i < d.events.size(); ++i) {
+    if (d.events[i].code == protocol::EventCode::sensor_stuck) {
+      event_index = i;
+      break;
+    }
+  }
+  ASSERT_LT(event_index, d.events.size());
+  ASSERT_EQ(d.events[event_index].code, protocol::EventCode::sensor_stuck);
+  EXPECT_EQ(d.events[event_index].sample_index, *first_stuck);
+  // ... and the event frame comes after that sample's frame.
+  std::size_t events_seen = 0;
+  for (std::size_t i = 0; i < d.order.size(); ++i) {
+    if (d.order[i].type == protocol::MessageType::event && events_seen++ == event_index) {
+      event_at = i;
+    }
+  }
+  ASSERT_TRUE(sample_at && event_at);
+  EXPECT_GT(*event_at, *sample_at);
+}
+
+TEST(Application, ASensorFaultEventIsLabelledWithTheFaultySample) {
+  UnitHarness unit(true, "disappear=2:1");
+  unit.run_until(4 * kSecondUs);
+  const Decoded d = unit.decoded();
+  std::optional<std::uint32_t> first_bad;
+  for (const auto& s : d.samples) {
+    if ((s.flags & sample_flags::kBusError) != 0) {
+      first_bad = s.sample_index;
+      break;
+    }
+  }
+  ASSERT_TRUE(first_bad.has_value());
+  bool found = false;
+  for (const auto& e : d.events) {
+    if (e.code == protocol::EventCode::bus_error) {
+      EXPECT_EQ(e.sample_index, *first_bad);
+      found = true;
+      break;
+    }
+  }
+  EXPECT_TRUE(found);
+}
+
+TEST(Application, ABlankSettingsFlashIsReportedAsDefaults) {
+  // Nothing was ever saved: no valid record is in use, so the unit says so like it does for a
+  // corrupt slot (docs/protocol.md, "Settings in flash").
+  UnitHarness unit;
+  unit.run_until(kSecondUs);
+  const Decoded d = unit.decoded();
+  ASSERT_FALSE(d.infos.empty());
+  EXPECT_EQ(d.infos.front().settings_source, settings::SettingsSource::defaults);
+  ASSERT_FALSE(d.samples.empty());
+  for (const auto& s : d.samples) {
+    EXPECT_NE(s.flags & sample_flags::kSettingsDefault, 0) << "sample " << s.sample_index;
+  }
+  bool event = false;
+  for (const auto& e : d.events) event |= e.code == protocol::EventCode::settings_defaults;
+  EXPECT_TRUE(event);
+
+  // Once saved, the record is in use: the flag goes, and stays gone after a reboot.
+  unit.send_command(1, protocol::make_save_settings());
+  unit.run_until(2 * kSecondUs);
+  unit.make_app();
+  const std::size_t before = unit.decoded().samples.size();
+  unit.run_until(3 * kSecondUs);
+  const Decoded after = unit.decoded();
+  ASSERT_GT(after.samples.size(), before);
+  for (std::size_t i = before; i < after.samples.size(); ++i) {
+    EXPECT_EQ(after.samples[i].flags & sample_flags::kSettingsDefault, 0);
+  }
+}
+
+TEST(Application, AStuckSampleIsNotPresentedAsValidAndFeedsNoFilter) {
+  UnitHarness unit(true, "frozen=2:3");
+  unit.run_until(6 * kSecondUs);
+  const Decoded d = unit.decoded();
+  std::size_t stuck = 0;
+  for (const auto& s : d.samples) {
+    if ((s.flags & sample_flags::kStuck) == 0) continue;
+    ++stuck;
+    EXPECT_NE(s.flags & sample_flags::kNoData, 0) << "sample " << s.sample_index;
+    EXPECT_NE(s.flags & sample_flags::kRelativeNotValid, 0) << "sample " << s.sample_index;
+    EXPECT_EQ(s.altitude_q16_m, 0) << "sample " << s.sample_index;
+    EXPECT_EQ(s.relative_q16_m, 0) << "sample " << s.sample_index;
+  }
+  EXPECT_GE(stuck, 50u);
+  // After the freeze the stream is valid again.
+  EXPECT_EQ(d.samples.back().flags & (sample_flags::kNoData | sample_flags::kStuck), 0);
 }
 
 TEST(Application, AWatchdogResetIsReportedAndFlagged) {

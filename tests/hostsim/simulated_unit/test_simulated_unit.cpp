@@ -15,6 +15,7 @@
 #include "firmware/protocol/frame_decoder.hpp"
 #include "firmware/protocol/reply_message.hpp"
 #include "firmware/protocol/sample_message.hpp"
+#include "firmware/sample_flags.hpp"
 
 namespace wimu::hostsim {
 namespace {
@@ -143,6 +144,71 @@ TEST(SimulatedUnit, DeliversCommandBytesAtTheirTime) {
   ASSERT_EQ(d.replies.size(), 1u);
   EXPECT_EQ(d.replies[0].command_sequence, 77u);
   EXPECT_EQ(unit.link().receive_pending(), 0u);
+}
+
+TEST(SimulatedUnit, ASaveStallsTheUnitAsTheIapDoesAndNoIndexIsLostOrRepeated) {
+  // The save is scheduled while a conversion runs; its sector erase and program stall the
+  // unit (hostsim/sim_flash.hpp) past five ticks.
+  SimulatedUnitConfig config;
+  config.scenario = ScenarioKind::static_rest;
+  SimulatedUnit unit(config);
+  std::uint8_t frame[64];
+  const std::size_t n = fw::protocol::encode_command_frame(
+      5, fw::protocol::make_save_settings(), frame, sizeof frame);
+  ASSERT_GT(n, 0u);
+  ASSERT_TRUE(unit.schedule_bytes(2003000, std::vector<std::uint8_t>(frame, frame + n)));
+  unit.run_until(4000000);
+  EXPECT_GE(unit.flash().stalled_us(), 100000u);
+  const Decoded d = decode(unit.link().bytes());
+  ASSERT_EQ(d.replies.size(), 1u);
+  ASSERT_GE(d.samples.size(), 199u);
+  for (std::size_t i = 0; i < d.samples.size(); ++i) {
+    ASSERT_EQ(d.samples[i].sample_index, i) << "position " << i;
+  }
+}
+
+TEST(SimulatedUnit, AChipWithoutScoStreamsValidSamples) {
+  SimulatedUnitConfig config;
+  config.scenario = ScenarioKind::static_rest;
+  config.sensor.implements_sco = false;
+  SimulatedUnit unit(config);
+  unit.run_for_seconds(3.0);
+  const Decoded d = decode(unit.link().bytes());
+  ASSERT_GE(d.samples.size(), 149u);
+  for (const auto& s : d.samples) {
+    EXPECT_EQ(s.flags & (fw::sample_flags::kNoData | fw::sample_flags::kBusError |
+                         fw::sample_flags::kLate),
+              0)
+        << "sample " << s.sample_index;
+  }
+  EXPECT_EQ(unit.sensor().counters().stale_result_reads, 0u);
+}
+
+TEST(SimulatedUnit, WithEocWiredTheResultIsReadWhenTheChipSaysDone) {
+  // The same chip without SCO, once with its EOC pin wired: every conversion then needs no
+  // 0xF4 read, and every sample is still valid.
+  SimulatedUnitConfig config;
+  config.scenario = ScenarioKind::static_rest;
+  config.sensor.implements_sco = false;
+  SimulatedUnit polled(config);
+  config.eoc_wired = true;
+  SimulatedUnit wired(config);
+  polled.run_until(3000000);
+  wired.run_until(3000000);
+  const Decoded d = decode(wired.link().bytes());
+  ASSERT_GE(d.samples.size(), 149u);
+  for (const auto& s : d.samples) {
+    EXPECT_EQ(s.flags & (fw::sample_flags::kNoData | fw::sample_flags::kLate), 0)
+        << "sample " << s.sample_index;
+  }
+  const std::uint32_t conversions = wired.sensor().counters().temperature_conversions +
+                                    wired.sensor().counters().pressure_conversions;
+  ASSERT_EQ(conversions, polled.sensor().counters().temperature_conversions +
+                             polled.sensor().counters().pressure_conversions);
+  EXPECT_EQ(wired.bus().counters().transfers + conversions, polled.bus().counters().transfers);
+  EXPECT_EQ(wired.sensor().counters().traffic_during_conversion, 0u);
+  EXPECT_EQ(wired.sensor().counters().stale_result_reads, 0u);
+  EXPECT_EQ(wired.app().sensor().counters().sco_unconfirmed, 0u);
 }
 
 TEST(SimulatedUnit, FaultsReachTheBusAndTheUnitKeepsStreaming) {
