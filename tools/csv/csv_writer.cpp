@@ -6,19 +6,10 @@
 
 namespace wimu::tools::csv {
 
-CsvWriter::CsvWriter(const std::string& path) : path_(path) {
-  if (path == "-") {
-    file_ = stdout;
-  } else {
-    file_ = std::fopen(path.c_str(), "w");
-    owns_ = true;
-  }
-  if (file_ == nullptr) throw Error("cannot write " + path);
-}
+CsvWriter::CsvWriter(const std::string& path, const std::string& what)
+    : path_(path), out_(path, what), file_(out_.file()) {}
 
-CsvWriter::~CsvWriter() {
-  if (owns_ && file_ != nullptr) std::fclose(file_);
-}
+CsvWriter::~CsvWriter() = default;
 
 void CsvWriter::comment(const std::string& text) { std::fprintf(file_, "# %s\n", text.c_str()); }
 
@@ -80,14 +71,8 @@ void CsvWriter::end_row() {
 
 void CsvWriter::close() {
   if (file_ == nullptr) return;
-  bool failed = std::ferror(file_) != 0;
-  if (owns_) {
-    failed = (std::fclose(file_) != 0) || failed;
-  } else {
-    failed = (std::fflush(file_) != 0) || failed;
-  }
   file_ = nullptr;
-  if (failed) throw Error("write error on " + path_);
+  out_.commit();
 }
 
 }  // namespace wimu::tools::csv

@@ -1,5 +1,7 @@
 // Writes CSV files in the project's format: '#' comment lines, one header row, '.' decimal
-// point (snprintf under the "C" numeric locale, which the wimu tool never changes).
+// point (snprintf under the "C" numeric locale, which the wimu tool never changes). The file
+// is written whole or not at all (tools/output/atomic_file.hpp): it appears under its name
+// only when close() succeeds; a writer destroyed without close() leaves no file.
 #pragma once
 
 #include <cstdint>
@@ -8,12 +10,15 @@
 #include <string>
 #include <vector>
 
+#include "tools/output/atomic_file.hpp"
+
 namespace wimu::tools::csv {
 
 class CsvWriter {
  public:
   // Opens `path` for writing ("-" is stdout). Throws wimu::tools::Error when it cannot.
-  explicit CsvWriter(const std::string& path);
+  // `what` names the file in messages ("samples CSV").
+  explicit CsvWriter(const std::string& path, const std::string& what = "");
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -26,15 +31,15 @@ class CsvWriter {
   CsvWriter& cell_text(const std::string& value);
   CsvWriter& cell_empty();
   void end_row();
-  // Flushes and closes; throws when a write failed (disk full...). The destructor closes
-  // silently, so call close() to learn about errors.
+  // Flushes, closes and puts the file in place; throws when a write failed (disk full...).
+  // Without close() the output is discarded.
   void close();
 
  private:
   void separator();
   std::string path_;
+  output::AtomicFile out_;
   std::FILE* file_ = nullptr;
-  bool owns_ = false;
   std::size_t columns_ = 0;
   std::size_t cells_in_row_ = 0;
 };
