@@ -15,6 +15,8 @@ ReplyStatus to_reply(settings::SettingStatus status) {
       return ReplyStatus::out_of_range;
     case settings::SettingStatus::oss_exceeds_sample_period:
       return ReplyStatus::oss_exceeds_sample_period;
+    case settings::SettingStatus::filter_gain_out_of_range:
+      return ReplyStatus::filter_gain_out_of_range;
   }
   return ReplyStatus::out_of_range;
 }

@@ -15,7 +15,10 @@
 //
 // Every command frame gets exactly one reply (reply_message.hpp). The parser refuses, with a
 // specific status and without touching anything: an unknown id, a payload of the wrong length,
-// a value out of range, and an oss whose conversions do not fit the 50 Hz period (oss 3).
+// a value out of range, an oss whose conversions do not fit the 50 Hz period (oss 3), and a
+// filter that is stable but whose DC gain is outside settings::check_whitening's range
+// (ReplyStatus::filter_gain_out_of_range: `filter 0 0 0` would freeze relative_m at 0, a
+// negative b0 invert it).
 #pragma once
 
 #include <cstddef>

@@ -18,6 +18,8 @@ const char* to_string(ReplyStatus status) {
       return "settings store failed";
     case ReplyStatus::not_applied:
       return "not applied";
+    case ReplyStatus::filter_gain_out_of_range:
+      return "filter DC gain (b0 + b1)/(1 + a1) outside 1/64..1.99";
   }
   return "invalid status";
 }

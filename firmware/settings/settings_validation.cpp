@@ -23,7 +23,16 @@ SettingStatus check_oss(std::uint8_t oss, std::uint32_t sample_period_us) {
 }
 
 SettingStatus check_whitening(const dsp::WhiteningCoefficientsQ29& coefficients) {
-  return in_range(dsp::is_usable(coefficients));
+  if (!dsp::is_usable(coefficients)) {
+    return SettingStatus::out_of_range;
+  }
+  // gain = num / den with den = 1 + a1 > 0 (|a1| < 1 for a usable filter), all in Q2.29:
+  // compared by cross-multiplication, exact in 64 bits (|num| < 2^31, den < 2^30).
+  const std::int64_t num = static_cast<std::int64_t>(coefficients.b0_q29) + coefficients.b1_q29;
+  const std::int64_t den = (std::int64_t{1} << 29) + coefficients.a1_q29;
+  const bool above_min = num * kMinWhiteningDcGainDen >= den * kMinWhiteningDcGainNum;
+  const bool below_max = num * kMaxWhiteningDcGainDen <= den * kMaxWhiteningDcGainNum;
+  return above_min && below_max ? SettingStatus::ok : SettingStatus::filter_gain_out_of_range;
 }
 
 SettingStatus check_p0(std::int32_t p0_pa) {

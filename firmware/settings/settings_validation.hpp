@@ -13,6 +13,7 @@ enum class SettingStatus : std::uint8_t {
   ok = 0,
   out_of_range,
   oss_exceeds_sample_period,  // the conversions of one sample do not fit the sample period
+  filter_gain_out_of_range,   // a stable filter whose DC gain is outside the range below
 };
 
 inline constexpr std::uint8_t kMaxOss = 3;
@@ -39,6 +40,18 @@ inline constexpr std::uint32_t kConversionMarginUs = 500;
 // (oss 3 at 50 Hz: 4.5 + 25.5 ms > 20 ms).
 [[nodiscard]] SettingStatus check_oss(std::uint8_t oss,
                                       std::uint32_t sample_period_us = kSamplePeriodUs);
+// The whitening filter's DC gain, (b0 + b1) / (1 + a1), must lie in
+// [kMinWhiteningDcGainNum/Den, kMaxWhiteningDcGainNum/Den] = [1/64, 1.99]: the output's height
+// changes are the true ones times that gain (method C, bias capture after the filter), so a
+// gain of 0 freezes relative_m at 0 with valid flags and a negative one turns a climb into a
+// descent. 1/64 leaves room for models far more correlated than the paper's (DC gain 0.21 with
+// unity gain at 25 Hz); 1.99 is the bound the fixed-point filter's l1 norm already imposes.
+inline constexpr std::int64_t kMinWhiteningDcGainNum = 1;
+inline constexpr std::int64_t kMinWhiteningDcGainDen = 64;
+inline constexpr std::int64_t kMaxWhiteningDcGainNum = 199;
+inline constexpr std::int64_t kMaxWhiteningDcGainDen = 100;
+// out_of_range when !dsp::is_usable() (unstable, or overflowing the fixed-point filter);
+// filter_gain_out_of_range when usable but the DC gain is outside the range above.
 [[nodiscard]] SettingStatus check_whitening(const dsp::WhiteningCoefficientsQ29& coefficients);
 [[nodiscard]] SettingStatus check_p0(std::int32_t p0_pa);
 [[nodiscard]] SettingStatus check_can_node_id(std::uint8_t node_id);

@@ -144,6 +144,22 @@ TEST(Commands, OutOfRangeArguments) {
   EXPECT_EQ(status_of({0x0A, 0xB9, 0x0B}), ReplyStatus::out_of_range);  // 3001
 }
 
+TEST(Commands, FiltersWithADcGainOutsideTheRangeGetTheirOwnReply) {
+  EXPECT_EQ(status_of(cat({{0x04}, le32(0), le32(0), le32(0)})),
+            ReplyStatus::filter_gain_out_of_range);  // `filter 0 0 0`: output frozen at 0
+  EXPECT_EQ(status_of(cat({{0x04}, le32(-(1 << 29)), le32(0), le32(0)})),
+            ReplyStatus::filter_gain_out_of_range);  // gain -1: climbs become descents
+  EXPECT_EQ(status_of(cat({{0x04}, le32((1 << 29) / 128), le32(0), le32(0)})),
+            ReplyStatus::filter_gain_out_of_range);  // gain 1/128
+  EXPECT_EQ(status_of(cat({{0x04}, le32(1 << 29), le32(0), le32(0)})), ReplyStatus::ok);
+  Command out;
+  const Bytes zero = cat({{0x04}, le32(0), le32(0), le32(0)});
+  out.id = CommandId::rezero;
+  EXPECT_EQ(parse_command(zero.data(), zero.size(), out), ReplyStatus::filter_gain_out_of_range);
+  EXPECT_EQ(out.id, CommandId::rezero);  // untouched
+  EXPECT_STRNE(to_string(ReplyStatus::filter_gain_out_of_range), "invalid status");
+}
+
 TEST(Commands, Oss3DoesNotFit50Hz) {
   EXPECT_EQ(status_of({0x03, 3}), ReplyStatus::oss_exceeds_sample_period);
   Command out;

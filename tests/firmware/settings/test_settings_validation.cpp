@@ -74,6 +74,24 @@ TEST(SettingsValidation, WhiteningUsesTheDspRule) {
   EXPECT_EQ(check_whitening({1 << 29, 0, 0}), SettingStatus::ok);  // identity filter
 }
 
+TEST(SettingsValidation, WhiteningDcGainMustBeInItsRange) {
+  constexpr std::int32_t kOne = 1 << 29;
+  // `filter 0 0 0` is stable but freezes relative_m at 0; `filter -536870912 0 0` inverts it.
+  EXPECT_EQ(check_whitening({0, 0, 0}), SettingStatus::filter_gain_out_of_range);
+  EXPECT_EQ(check_whitening({-kOne, 0, 0}), SettingStatus::filter_gain_out_of_range);
+  // A zero at DC: (b0 + b1) = 0.
+  EXPECT_EQ(check_whitening({kOne / 2, -kOne / 2, 0}), SettingStatus::filter_gain_out_of_range);
+  // The bounds, gain = (b0 + b1)/(1 + a1): exactly 1/64 passes, one LSB below does not.
+  EXPECT_EQ(check_whitening({kOne / 64, 0, 0}), SettingStatus::ok);
+  EXPECT_EQ(check_whitening({kOne / 64 - 1, 0, 0}), SettingStatus::filter_gain_out_of_range);
+  // 1/64 through the pole: b0 = 1/128 with 1 + a1 = 1/2 gives 1/64.
+  EXPECT_EQ(check_whitening({kOne / 128, 0, -kOne / 2}), SettingStatus::ok);
+  EXPECT_EQ(check_whitening({kOne / 128 - 1, 0, -kOne / 2}), SettingStatus::filter_gain_out_of_range);
+  // 1.5 passes; above 1.99 the l1 bound refuses it already (out_of_range).
+  EXPECT_EQ(check_whitening({kOne + kOne / 2, 0, 0}), SettingStatus::ok);
+  EXPECT_EQ(check_whitening({2 * kOne - 1, 0, 0}), SettingStatus::out_of_range);
+}
+
 TEST(SettingsValidation, CheckSettingsReportsFirstFailure) {
   Settings s;
   s.oss = 3;
