@@ -2,5 +2,5 @@
 find_package(nlohmann_json REQUIRED)
 add_library(wimu_link_tools STATIC command_text.cpp)
 target_include_directories(wimu_link_tools PUBLIC ${WIMU_SOURCE_ROOT})
-target_link_libraries(wimu_link_tools PUBLIC wimu_protocol nlohmann_json::nlohmann_json)
+target_link_libraries(wimu_link_tools PUBLIC wimu_protocol wimu_output nlohmann_json::nlohmann_json)
 set_property(GLOBAL APPEND PROPERTY WIMU_TOOL_LIBRARIES wimu_link_tools)

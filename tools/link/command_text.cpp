@@ -4,10 +4,14 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
+#include "firmware/settings/settings_validation.hpp"
 #include "tools/cli/command_registry.hpp"
+#include "tools/output/file_paths.hpp"
 
 namespace wimu::tools {
 
@@ -38,7 +42,27 @@ void expect_arguments(const std::vector<std::string>& words, std::size_t count,
   }
 }
 
+// A Q2.29 coefficient of the filter JSON: a JSON integer that fits 32 bits as it is written
+// (nlohmann reads 4831838208 as an unsigned integer, and get<int32_t> would wrap it to 1.0).
+std::int32_t q29_from_json(const nlohmann::json& value, const std::string& path, const char* key) {
+  const std::string where = "filter: " + path + ": '" + key + "' ";
+  if (!value.is_number_integer()) {
+    throw Error(where + "is not an integer: " + value.dump() + " (write it with wimu design)");
+  }
+  constexpr auto kMin = std::numeric_limits<std::int32_t>::min();
+  constexpr auto kMax = std::numeric_limits<std::int32_t>::max();
+  const bool fits = value.is_number_unsigned()
+                        ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(kMax)
+                        : value.get<std::int64_t>() >= kMin && value.get<std::int64_t>() <= kMax;
+  if (!fits) {
+    throw Error(where + value.dump() + " does not fit a 32-bit Q2.29 coefficient (" +
+                std::to_string(kMin) + ".." + std::to_string(kMax) + ")");
+  }
+  return static_cast<std::int32_t>(value.get<std::int64_t>());
+}
+
 dsp::WhiteningCoefficientsQ29 filter_from_json(const std::string& path) {
+  output::require_input_file(path, "filter JSON");
   std::ifstream in(path);
   if (!in) {
     throw Error("filter: cannot open " + path);
@@ -49,19 +73,55 @@ dsp::WhiteningCoefficientsQ29 filter_from_json(const std::string& path) {
   } catch (const nlohmann::json::exception& e) {
     throw Error("filter: " + path + " is not valid JSON (" + e.what() + ")");
   }
-  dsp::WhiteningCoefficientsQ29 c;
+  if (!j.is_object()) {
+    throw Error("filter: " + path + " is not a JSON object (write it with wimu design)");
+  }
   for (const char* key : {"b0_q29", "b1_q29", "a1_q29"}) {
-    if (!j.contains(key) || !j[key].is_number_integer()) {
+    if (!j.contains(key)) {
       throw Error("filter: " + path + " has no integer '" + key + "' (write it with wimu design)");
     }
   }
-  c.b0_q29 = j["b0_q29"].get<std::int32_t>();
-  c.b1_q29 = j["b1_q29"].get<std::int32_t>();
-  c.a1_q29 = j["a1_q29"].get<std::int32_t>();
+  dsp::WhiteningCoefficientsQ29 c;
+  c.b0_q29 = q29_from_json(j["b0_q29"], path, "b0_q29");
+  c.b1_q29 = q29_from_json(j["b1_q29"], path, "b1_q29");
+  c.a1_q29 = q29_from_json(j["a1_q29"], path, "a1_q29");
+  // A file is a finished filter: one the unit would refuse is refused here, with the reason.
+  const std::string problem = whitening_problem(c);
+  if (!problem.empty()) {
+    throw Error("filter: " + path + ": " + problem);
+  }
   return c;
 }
 
 }  // namespace
+
+std::string whitening_problem(const dsp::WhiteningCoefficientsQ29& c) {
+  const double b0 = c.b0_q29 / 536870912.0;
+  const double b1 = c.b1_q29 / 536870912.0;
+  const double a1 = c.a1_q29 / 536870912.0;
+  char numbers[160];
+  std::snprintf(numbers, sizeof numbers, "b0 %.6f, b1 %.6f, a1 %.6f", b0, b1, a1);
+  switch (fw::settings::check_whitening(c)) {
+    case fw::settings::SettingStatus::ok:
+      return {};
+    case fw::settings::SettingStatus::filter_gain_out_of_range: {
+      char gain[400];
+      std::snprintf(gain, sizeof gain, "DC gain (b0 + b1)/(1 + a1) = %.6f is outside [%.6f, %.2f] (%s)",
+                    (b0 + b1) / (1.0 + a1),
+                    static_cast<double>(fw::settings::kMinWhiteningDcGainNum) /
+                        static_cast<double>(fw::settings::kMinWhiteningDcGainDen),
+                    static_cast<double>(fw::settings::kMaxWhiteningDcGainNum) /
+                        static_cast<double>(fw::settings::kMaxWhiteningDcGainDen),
+                    numbers);
+      return gain;
+    }
+    case fw::settings::SettingStatus::out_of_range:
+    case fw::settings::SettingStatus::oss_exceeds_sample_period:
+      break;
+  }
+  return std::string("not a usable filter: unstable (|a1| >= 1 - 2^-10) or its gain would overflow the "
+                     "fixed-point filter (") + numbers + ")";
+}
 
 protocol::Command parse_command_words(const std::vector<std::string>& words) {
   if (words.empty()) {
@@ -118,6 +178,7 @@ protocol::Command parse_command_words(const std::vector<std::string>& words) {
 }
 
 std::vector<TimedCommand> read_commands_file(const std::string& path) {
+  output::require_input_file(path, "commands file");
   std::ifstream in(path);
   if (!in) {
     throw Error("cannot open commands file " + path);
@@ -142,14 +203,13 @@ std::vector<TimedCommand> read_commands_file(const std::string& path) {
     }
     const std::string where = path + ":" + std::to_string(line_number) + ": ";
     TimedCommand timed;
-    try {
-      std::size_t used = 0;
-      timed.time_s = std::stod(words[0], &used);
-      if (used != words[0].size() || !std::isfinite(timed.time_s) || timed.time_s < 0.0) {
-        throw Error("bad time");
-      }
-    } catch (const std::exception&) {
-      throw Error(where + "'" + words[0] + "' is not a time in seconds");
+    // Decimal seconds only ("12", "12.5"): no exponent, hex, sign or infinity.
+    const std::string& time_word = words[0];
+    const auto [ptr, ec] = std::from_chars(time_word.data(), time_word.data() + time_word.size(),
+                                           timed.time_s, std::chars_format::fixed);
+    if (time_word.front() == '-' || time_word.front() == '+' || ec != std::errc{} ||
+        ptr != time_word.data() + time_word.size() || !std::isfinite(timed.time_s)) {
+      throw Error(where + "'" + time_word + "' is not a time in decimal seconds (e.g. 12 or 12.5)");
     }
     if (timed.time_s < last_time_s) {
       throw Error(where + "times must not decrease");
@@ -162,6 +222,7 @@ std::vector<TimedCommand> read_commands_file(const std::string& path) {
       throw Error(where + e.what());
     }
     timed.text = line;
+    timed.where = path + ":" + std::to_string(line_number);
     commands.push_back(timed);
   }
   return commands;

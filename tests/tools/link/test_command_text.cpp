@@ -91,6 +91,62 @@ TEST_F(CommandsFile, ErrorsNameFileAndLine) {
   EXPECT_NE(message_of("1 jump\n").find(":1: unknown command 'jump'"), std::string::npos);
   EXPECT_NE(message_of("nan rezero\n").find(":1:"), std::string::npos);
   EXPECT_THROW(read_commands_file("/nonexistent/commands.txt"), Error);
+  // Decimal seconds only: hex, exponents and signs are not times.
+  EXPECT_NE(message_of("0x10 rezero\n").find(":1:"), std::string::npos);
+  EXPECT_NE(message_of("1e1 rezero\n").find(":1:"), std::string::npos);
+  EXPECT_NE(message_of("+1 rezero\n").find(":1:"), std::string::npos);
+  const auto commands = read_commands_file(write("12 rezero\n12.5 info\n"));
+  ASSERT_EQ(commands.size(), 2u);
+  EXPECT_DOUBLE_EQ(commands[1].time_s, 12.5);
+  EXPECT_NE(commands[1].where.find(":2"), std::string::npos);
+}
+
+TEST_F(CommandsFile, ADirectoryIsRefusedWithItsPath) {
+  const std::string dir = ::testing::TempDir();
+  try {
+    read_commands_file(dir);
+    FAIL() << "a directory was read as a commands file";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string{e.what()}.find("directory"), std::string::npos) << e.what();
+  }
+}
+
+class FilterJson : public ::testing::Test {
+ protected:
+  std::string write(const std::string& text) {
+    std::ofstream(path_) << text;
+    return path_;
+  }
+  std::string message_of(const std::string& text) {
+    try {
+      parse_command_words({"filter", write(text)});
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  void TearDown() override { std::remove(path_.c_str()); }
+  std::string path_ = ::testing::TempDir() + "wimu_filter_test.json";
+};
+
+TEST_F(FilterJson, CoefficientsOutside32BitsAreRefusedNotWrapped) {
+  // 4831838208 = 2^32 + 2^29 would wrap to 2^29 (1.0 in Q2.29).
+  EXPECT_NE(message_of(R"({"b0_q29": 4831838208, "b1_q29": 0, "a1_q29": 0})").find("does not fit"),
+            std::string::npos);
+  EXPECT_NE(message_of(R"({"b0_q29": 536870912, "b1_q29": -2147483649, "a1_q29": 0})").find("does not fit"),
+            std::string::npos);
+  EXPECT_NE(message_of(R"({"b0_q29": 536870912.0, "b1_q29": 0, "a1_q29": 0})").find("not an integer"),
+            std::string::npos);
+  EXPECT_NE(message_of(R"([1, 2, 3])").find("not a JSON object"), std::string::npos);
+}
+
+TEST_F(FilterJson, AFilterTheUnitWouldRefuseIsRefusedWithItsDcGain) {
+  EXPECT_NE(message_of(R"({"b0_q29": 0, "b1_q29": 0, "a1_q29": 0})").find("DC gain"), std::string::npos);
+  EXPECT_NE(message_of(R"({"b0_q29": -536870912, "b1_q29": 0, "a1_q29": 0})").find("DC gain"), std::string::npos);
+  EXPECT_NE(message_of(R"({"b0_q29": 536870912, "b1_q29": 0, "a1_q29": -536870912})").find("unstable"),
+            std::string::npos);
+  const auto c = parse_command_words({"filter", write(R"({"b0_q29": 536870912, "b1_q29": 0, "a1_q29": 0})")});
+  EXPECT_EQ(c.whitening.b0_q29, 536870912);
 }
 
 }  // namespace
