@@ -105,13 +105,14 @@ void AtomicFile::write(const void* data, std::size_t length) {
   if (std::fwrite(data, 1, length, file_) != length) fail("write error on", errno != 0 ? errno : EIO);
 }
 
-void AtomicFile::commit() {
-  if (file_ == nullptr) throw Error("internal: " + path_ + " committed twice");
+void AtomicFile::finish() {
+  if (file_ == nullptr) throw Error("internal: " + path_ + " finished twice");
   errno = 0;
   const bool had_error = std::ferror(file_) != 0;
   if (mode_ == Mode::standard_output) {
     const bool flushed = std::fflush(file_) == 0;
     file_ = nullptr;
+    finished_ = true;
     if (had_error || !flushed) {
       throw Error("write error on " + (what_.empty() ? "" : what_ + " on ") + "standard output" +
                   (errno != 0 ? std::string(": ") + std::strerror(errno) : std::string()));
@@ -124,12 +125,19 @@ void AtomicFile::commit() {
   if (mode_ == Mode::temporary && ::fsync(::fileno(file_)) != 0) fail("write error on", errno);
   std::FILE* f = file_;
   file_ = nullptr;
+  finished_ = true;
   if (std::fclose(f) != 0) {
     const int e = errno;
-    if (mode_ == Mode::temporary) ::unlink(writing_path_.c_str());
+    discard();
     throw Error("write error on " + (what_.empty() ? "" : what_ + " ") + path_ + ": " + std::strerror(e));
   }
-  if (mode_ == Mode::temporary && ::rename(writing_path_.c_str(), path_.c_str()) != 0) {
+}
+
+void AtomicFile::publish() {
+  if (!finished_) throw Error("internal: " + path_ + " published before it was finished");
+  finished_ = false;
+  if (mode_ != Mode::temporary) return;
+  if (::rename(writing_path_.c_str(), path_.c_str()) != 0) {
     const int e = errno;
     ::unlink(writing_path_.c_str());
     throw Error("cannot write " + (what_.empty() ? "" : what_ + " ") + path_ + ": rename failed: " +
@@ -138,6 +146,12 @@ void AtomicFile::commit() {
 }
 
 void AtomicFile::discard() noexcept {
+  if (finished_) {
+    // Closed but not renamed: the temporary file is still there.
+    finished_ = false;
+    if (mode_ == Mode::temporary) ::unlink(writing_path_.c_str());
+    return;
+  }
   if (file_ == nullptr) return;
   if (mode_ == Mode::standard_output) {
     // Already on its way to the reader; nothing to take back.

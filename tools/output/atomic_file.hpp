@@ -36,9 +36,17 @@ class AtomicFile {
   void write(const void* data, std::size_t length);
   void write(const std::string& text) { write(text.data(), text.size()); }
 
-  // Makes the output final: flush, fsync, close and rename (see above). Throws on any error,
-  // after removing the temporary file. Once only; nothing may be written afterwards.
-  void commit();
+  // Makes the output final: finish() then publish(). Throws on any error, after removing the
+  // temporary file. Once only; nothing may be written afterwards.
+  void commit() {
+    finish();
+    publish();
+  }
+  // The two halves of commit(), for a command with several outputs that should appear together
+  // or not at all: finish() every one (flush, fsync, close: where a full disk shows), then
+  // publish() every one (the renames).
+  void finish();
+  void publish();
   // Drops the output now (the destructor does the same): the temporary file is removed.
   void discard() noexcept;
 
@@ -51,6 +59,7 @@ class AtomicFile {
   std::string writing_path_;
   std::FILE* file_ = nullptr;
   Mode mode_ = Mode::temporary;
+  bool finished_ = false;
 };
 
 }  // namespace wimu::tools::output

@@ -78,6 +78,21 @@ TEST_F(AtomicFileTest, AnExceptionOnTheWayLeavesNothing) {
   EXPECT_EQ(entries(), 0u);
 }
 
+TEST_F(AtomicFileTest, TwoOutputsAppearTogetherOrNotAtAll) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const std::string p = path("capture.bin");
+  AtomicFile first(p);
+  first.write("bytes");
+  AtomicFile second("/dev/full");
+  second.write("more bytes");
+  first.finish();
+  EXPECT_THROW(second.finish(), Error);
+  // The command stops here (the exception); the first output must not appear.
+  first.discard();
+  EXPECT_FALSE(fs::exists(p));
+  EXPECT_EQ(entries(), 0u);
+}
+
 TEST_F(AtomicFileTest, ReplacingAFileKeepsItsPermissions) {
   const std::string p = path("mode.csv");
   write_text(p, "x");
