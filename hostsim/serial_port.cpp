@@ -83,6 +83,10 @@ long SerialPort::read_some(std::uint8_t* data, std::size_t capacity) {
   return -1;
 }
 
+void SerialPort::discard_input() {
+  if (fd_ >= 0) ::tcflush(fd_, TCIFLUSH);
+}
+
 bool SerialPort::wait_readable(int timeout_ms) {
   if (fd_ < 0) return false;
   pollfd p{fd_, POLLIN, 0};

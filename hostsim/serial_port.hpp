@@ -28,6 +28,9 @@ class SerialPort {
   // Waits at most timeout_ms for input; true when there is some to read (or a hang-up to
   // report through read_some).
   bool wait_readable(int timeout_ms);
+  // Drops the bytes received but not yet read (tcflush TCIFLUSH): a reader that starts now
+  // does not get what waited on the port before it opened.
+  void discard_input();
   // Writes all of it within timeout_ms in total; false on error or timeout.
   bool write_all(const std::uint8_t* data, std::size_t length, int timeout_ms);
 

@@ -15,6 +15,7 @@
 #include "tools/identify/allan.hpp"
 #include "tools/identify/input_loader.hpp"
 #include "tools/identify/preprocess.hpp"
+#include "tools/output/file_paths.hpp"
 #include "tools/plot/allan_figure.hpp"
 #include "tools/plot/plot.hpp"
 
@@ -30,6 +31,7 @@ struct Options {
 };
 
 int run(const Options& o) {
+  output::refuse_overlapping_paths({{"INPUT", o.input}}, {{"--out", o.out}, {"--plot", o.plot}});
   LoadedInput input = load_input(o.input);
   Preprocessed data;
   try {
@@ -47,7 +49,7 @@ int run(const Options& o) {
   std::printf("     tau_s    adev_m    terms\n");
   for (const auto& p : points) std::printf("  %8.3f  %8.5f  %7zu\n", p.tau_s, p.adev_m, p.terms);
   if (!o.out.empty()) {
-    csv::CsvWriter w(o.out);
+    csv::CsvWriter w(o.out, "Allan deviation CSV");
     w.header({"tau_s", "adev_m", "terms"});
     for (const auto& p : points) {
       w.cell(p.tau_s, 4).cell(p.adev_m, 6).cell_integer(static_cast<std::int64_t>(p.terms));

@@ -1,6 +1,7 @@
 // `wimu decode CAPTURE [--out SAMPLES.csv]`: a captured byte stream (or a can-utils candump
 // log) to the samples CSV. Lost and corrupt frames are reported on stderr; the output holds
-// only frames that passed every check.
+// only frames that passed every check. The CSV is written whole or not at all
+// (tools/output/atomic_file.hpp), never over the capture.
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include "tools/capture/capture_reader.hpp"
 #include "tools/capture/samples_csv.hpp"
 #include "tools/cli/command_registry.hpp"
+#include "tools/output/file_paths.hpp"
 
 namespace {
 
@@ -46,6 +48,8 @@ int run_candump(const Options& opt) {
 }
 
 int run(const Options& opt) {
+  output::require_input_file(opt.input, "capture");
+  output::refuse_overlapping_paths({{"CAPTURE", opt.input}}, {{"--out", opt.out}});
   if (opt.input != "-" && can::looks_like_candump(opt.input)) {
     return run_candump(opt);
   }

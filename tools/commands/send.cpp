@@ -17,6 +17,7 @@
 #include "firmware/protocol/reply_message.hpp"
 #include "hostsim/serial_port.hpp"
 #include "tools/cli/command_registry.hpp"
+#include "tools/cli/option_checks.hpp"
 #include "tools/link/command_text.hpp"
 
 namespace {
@@ -38,6 +39,7 @@ int run(const Options& opt) {
   hostsim::SerialPort port;
   std::string error;
   if (!port.open(opt.port, opt.baud, error)) throw Error(error);
+  port.discard_input();  // telemetry queued before we opened is not the reply
   // A sequence number of our own, so the reply cannot be mistaken for another host's.
   const auto sequence = static_cast<std::uint16_t>(std::random_device{}() & 0xFFFFu);
   std::uint8_t frame[protocol::kMaxWireFrameBytes + 1];
@@ -71,7 +73,7 @@ int run(const Options& opt) {
       return 1;
     }
   }
-  throw Error(opt.port + ": no reply within " + std::to_string(opt.timeout_s) + " s");
+  throw Error(opt.port + ": no reply within " + cli::format_limit(opt.timeout_s) + " s");
 }
 
 }  // namespace
@@ -80,9 +82,12 @@ WIMU_COMMAND(send, "Send one command to a unit and wait for its reply",
              [](CLI::App& cmd) -> CommandRun {
                auto opt = std::make_shared<Options>();
                cmd.add_option("--port", opt->port, "serial device of the unit")->required();
-               cmd.add_option("--baud", opt->baud, "baud rate")->capture_default_str();
+               cmd.add_option("--baud", opt->baud, "baud rate")
+                   ->capture_default_str()
+                   ->check(cli::integer_in(1, 4000000));
                cmd.add_option("--timeout", opt->timeout_s, "seconds to wait for the reply")
-                   ->capture_default_str();
+                   ->capture_default_str()
+                   ->check(cli::real_in(0.0, 1e6, true));
                // The command words are taken as they come (`method C`, `filter F.json`): the
                // first is a positional, the rest CLI11's extras.
                cmd.add_option("COMMAND", opt->verb,

@@ -11,13 +11,17 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 #include <thread>
 
+#include "dsp/isa_altitude.hpp"
+#include "dsp/moving_average.hpp"
 #include "firmware/protocol/command.hpp"
 #include "firmware/settings/settings_store.hpp"
 #include "firmware/settings/settings_validation.hpp"
@@ -29,7 +33,10 @@
 #include "hostsim/socketcan_bus.hpp"
 #include "hostsim/truth_csv.hpp"
 #include "tools/cli/command_registry.hpp"
+#include "tools/cli/option_checks.hpp"
 #include "tools/link/command_text.hpp"
+#include "tools/output/atomic_file.hpp"
+#include "tools/output/file_paths.hpp"
 
 namespace {
 
@@ -69,22 +76,33 @@ class CanForwarder final : public bsp::CanBus {
   bsp::CanBus* target = nullptr;
 };
 
+constexpr double kMaxSeconds = 7.0 * 86400.0;
+
 volatile std::sig_atomic_t g_stop = 0;
 extern "C" void on_sim_signal(int) { g_stop = 1; }
 
-struct FileCloser {
-  void operator()(std::FILE* f) const {
-    if (f != nullptr && f != stdout) std::fclose(f);
+// The pty carries the unit's bytes to the host; --out keeps a copy of exactly the bytes the
+// pty took, so a pty run leaves the same kind of capture as a batch run.
+class TeeLink final : public bsp::ByteStream {
+ public:
+  TeeLink(bsp::ByteStream& link, std::FILE* copy) : link_(link), copy_(copy) {}
+  [[nodiscard]] std::size_t write_space() const override { return link_.write_space(); }
+  std::size_t write(const std::uint8_t* data, std::size_t length) override {
+    const std::size_t taken = link_.write(data, length);
+    if (taken > 0 && std::fwrite(data, 1, taken, copy_) != taken) ok_ = false;
+    bytes_ += taken;
+    return taken;
   }
-};
-using File = std::unique_ptr<std::FILE, FileCloser>;
+  std::size_t read(std::uint8_t* data, std::size_t capacity) override { return link_.read(data, capacity); }
+  [[nodiscard]] bool ok() const { return ok_; }
+  [[nodiscard]] std::uint64_t bytes() const { return bytes_; }
 
-File open_output(const std::string& path, const char* what) {
-  if (path == "-") return File(stdout);
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (f == nullptr) throw Error(std::string{"cannot write "} + what + " " + path);
-  return File(f);
-}
+ private:
+  bsp::ByteStream& link_;
+  std::FILE* copy_;
+  bool ok_ = true;
+  std::uint64_t bytes_ = 0;
+};
 
 fw::settings::Settings initial_settings(const Options& opt) {
   fw::settings::Settings s;
@@ -101,6 +119,8 @@ fw::settings::Settings initial_settings(const Options& opt) {
     case fw::settings::SettingStatus::oss_exceeds_sample_period:
       throw Error("--oss " + std::to_string(s.oss) +
                   ": the conversions do not fit the 20 ms sample period at 50 Hz (use 0..2)");
+    case fw::settings::SettingStatus::filter_gain_out_of_range:
+      throw Error("--filter " + opt.filter + ": " + whitening_problem(s.whitening));
     case fw::settings::SettingStatus::out_of_range:
       throw Error("a setting is out of range (oss 0..2, MA 1..256, a stable filter, "
                   "p0 90000..110000 Pa)");
@@ -126,17 +146,33 @@ int run(const Options& opt) {
   config.link.keep_in_memory = false;
   config.realtime = opt.realtime || opt.pty;
   config.realtime_speed = opt.speed;
-  if (!(opt.speed > 0.0)) throw Error("--speed must be positive");
-  const fw::settings::Settings settings = initial_settings(opt);
-  std::vector<TimedCommand> commands;
-  if (!opt.commands.empty()) commands = read_commands_file(opt.commands);
+  // Every option is checked before anything is created: a refused run leaves no file behind.
   if (opt.out.empty() && !opt.pty && opt.can.empty() && opt.candump.empty()) {
     throw Error("say where the unit's output goes: --out CAPTURE (- for stdout), --pty, --can "
                 "IFACE or --candump FILE");
   }
-  if (opt.pty && !commands.empty()) {
+  if (!opt.can.empty() && !opt.candump.empty()) {
+    throw Error("give --can or --candump, not both");
+  }
+  if (opt.pty && !opt.commands.empty()) {
     throw Error("--commands and --pty: with a pty the commands come from the host on the pty");
   }
+  if (opt.pty && opt.out == "-") {
+    throw Error("--pty and --out -: the pty is the unit's line; give --out a file for the copy");
+  }
+  output::refuse_overlapping_paths({{"--filter", opt.filter}, {"--commands", opt.commands}},
+                                   {{"--out", opt.out}, {"--truth", opt.truth}, {"--candump", opt.candump}});
+  const fw::settings::Settings settings = initial_settings(opt);
+  std::vector<TimedCommand> commands;
+  if (!opt.commands.empty()) commands = read_commands_file(opt.commands);
+
+  // The scenario's default duration is known once the unit exists; it is checked here too.
+  const auto check_seconds = [](double seconds) {
+    if (!(seconds > 0.0) || seconds > kMaxSeconds) {
+      throw Error("--seconds must be in (0, " + cli::format_limit(kMaxSeconds) + "]");
+    }
+  };
+  if (opt.seconds) check_seconds(*opt.seconds);
 
   CanForwarder can_forwarder;
   if (!opt.can.empty() || !opt.candump.empty()) config.can = &can_forwarder;
@@ -146,7 +182,21 @@ int run(const Options& opt) {
     pty = std::make_unique<hostsim::PtyLink>();
     if (!pty->open(error)) throw Error("--pty: " + error);
   }
-  hostsim::SimulatedUnit unit(config, pty.get());
+  std::unique_ptr<output::AtomicFile> capture;
+  if (!opt.out.empty()) capture = std::make_unique<output::AtomicFile>(opt.out, "capture");
+  std::unique_ptr<TeeLink> tee;
+  if (pty && capture) tee = std::make_unique<TeeLink>(*pty, capture->file());
+  bsp::ByteStream* external_link = tee ? static_cast<bsp::ByteStream*>(tee.get()) : pty.get();
+  hostsim::SimulatedUnit unit(config, external_link);
+
+  const double seconds = opt.seconds.value_or(unit.scenario().default_duration_s());
+  check_seconds(seconds);
+  for (const TimedCommand& c : commands) {
+    if (c.time_s >= seconds) {
+      std::fprintf(stderr, "wimu sim: warning: %s: command at %.3f s is not before the end of the run "
+                   "(%.3f s); it is not sent\n", c.where.c_str(), c.time_s, seconds);
+    }
+  }
 
   std::unique_ptr<hostsim::SocketCanBus> socketcan;
   std::unique_ptr<hostsim::CandumpWriter> candump;
@@ -161,9 +211,6 @@ int run(const Options& opt) {
   } catch (const std::exception& e) {
     throw Error(e.what());
   }
-  if (!opt.can.empty() && !opt.candump.empty()) {
-    throw Error("give --can or --candump, not both");
-  }
 
   // A configured unit: its settings are in flash before it boots.
   fw::settings::SettingsStore store(unit.flash());
@@ -171,17 +218,12 @@ int run(const Options& opt) {
     throw Error("could not store the settings in the simulated flash");
   }
 
-  File capture;
-  if (!opt.out.empty()) {
-    capture = open_output(opt.out, "capture");
-    unit.link().set_sink(capture.get());
-  }
-  File truth_file;
+  if (capture && !tee) unit.link().set_sink(capture->file());
+  std::unique_ptr<output::AtomicFile> truth_file;
   std::unique_ptr<hostsim::TruthCsvWriter> truth;
   if (!opt.truth.empty()) {
-    if (opt.truth == "-" && opt.out == "-") throw Error("--truth and --out cannot both be stdout");
-    truth_file = open_output(opt.truth, "truth CSV");
-    truth = std::make_unique<hostsim::TruthCsvWriter>(truth_file.get());
+    truth_file = std::make_unique<output::AtomicFile>(opt.truth, "truth CSV");
+    truth = std::make_unique<hostsim::TruthCsvWriter>(truth_file->file());
     unit.set_truth_writer(truth.get());
   }
   std::uint16_t sequence = 1;
@@ -192,10 +234,6 @@ int run(const Options& opt) {
                         std::vector<std::uint8_t>(frame, frame + n));
   }
 
-  const double seconds = opt.seconds.value_or(unit.scenario().default_duration_s());
-  if (!(seconds > 0.0) || seconds > 7.0 * 86400.0) {
-    throw Error("--seconds must be in (0, 604800]");
-  }
   const auto end_us = static_cast<std::uint64_t>(seconds * 1e6 + 0.5);
   if (pty) {
     std::fprintf(stderr, "wimu sim: unit on %s (scenario %s, %.0f s); Ctrl-C stops\n",
@@ -211,15 +249,23 @@ int run(const Options& opt) {
     t = std::min(end_us, t + kSliceUs);
     unit.run_until(t);
     if (pty) pty->flush();
+    // A write error is reported now, not after hours of simulation into a full disk.
+    if ((capture && std::ferror(capture->file()) != 0) || !unit.link().sink_ok() || (tee && !tee->ok())) {
+      throw Error("writing the capture " + opt.out + " failed");
+    }
+    if (truth && !truth->ok()) throw Error("writing the truth CSV " + opt.truth + " failed");
   }
-  if (capture && std::fflush(capture.get()) != 0) throw Error("writing the capture failed");
-  if (!unit.link().sink_ok()) throw Error("writing the capture failed");
-  if (truth && !truth->ok()) throw Error("writing the truth CSV failed");
+  // Interrupted (Ctrl-C) runs keep what was simulated: the files are whole up to that instant.
+  // Both files or neither: every write is checked before either name changes.
+  if (capture) capture->finish();
+  if (truth_file) truth_file->finish();
+  if (capture) capture->publish();
+  if (truth_file) truth_file->publish();
   if (candump) candump->close();
   std::fprintf(stderr, "wimu sim: %s, %.1f s simulated, %u samples, %llu bytes\n",
                opt.scenario.c_str(), static_cast<double>(unit.clock().now_us64()) / 1e6,
                unit.app().samples_produced(),
-               static_cast<unsigned long long>(unit.link().bytes_written()));
+               static_cast<unsigned long long>(tee ? tee->bytes() : unit.link().bytes_written()));
   return 0;
 }
 
@@ -230,15 +276,20 @@ WIMU_COMMAND(sim, "Run the firmware on the PC against the simulated BMP085 (writ
                auto opt = std::make_shared<Options>();
                cmd.add_option("--scenario", opt->scenario, "static, stairs, circle or fall")
                    ->capture_default_str();
-               cmd.add_option("--seconds", opt->seconds, "simulated duration (default: the scenario's)");
+               cmd.add_option("--seconds", opt->seconds, "simulated duration (default: the scenario's)")
+                   ->check(cli::real_in(0.0, kMaxSeconds, true));
                cmd.add_option("--seed", opt->seed, "noise and fault seed (same seed, same bytes)")
-                   ->capture_default_str();
-               cmd.add_option("--oss", opt->oss, "oversampling 0..2 (3 does not fit 50 Hz)");
+                   ->capture_default_str()
+                   ->check(cli::integer_in(0, std::numeric_limits<long long>::max()));
+               cmd.add_option("--oss", opt->oss, "oversampling 0..2 (3 does not fit 50 Hz)")
+                   ->check(cli::integer_in(0, fw::settings::kMaxOss));
                cmd.add_option("--method", opt->method, "A, B or C")
                    ->check(CLI::IsMember({"A", "B", "C", "a", "b", "c"}));
-               cmd.add_option("--ma", opt->ma, "moving-average length 1..256");
+               cmd.add_option("--ma", opt->ma, "moving-average length 1..256")
+                   ->check(cli::integer_in(1, wimu::dsp::kMaxMovingAverageLength));
                cmd.add_option("--filter", opt->filter, "whitening filter JSON (wimu design)");
-               cmd.add_option("--p0-pa", opt->p0_pa, "reference pressure, 90000..110000 Pa");
+               cmd.add_option("--p0-pa", opt->p0_pa, "reference pressure, 90000..110000 Pa")
+                   ->check(cli::integer_in(wimu::dsp::kIsaMinP0Pa, wimu::dsp::kIsaMaxP0Pa));
                cmd.add_option("--out", opt->out, "capture file for the UART byte stream (- = stdout)");
                cmd.add_option("--truth", opt->truth, "truth CSV (t_s,height_m,pressure_pa,temperature_c,plateau)");
                cmd.add_option("--faults", opt->faults,
@@ -247,9 +298,12 @@ WIMU_COMMAND(sim, "Run the firmware on the PC against the simulated BMP085 (writ
                cmd.add_option("--noise", opt->noise, "noise parameters, e.g. tau=0.7,sigma_c=0.27,sigma_u=0.47");
                cmd.add_option("--commands", opt->commands, "timed commands file ('10.0 rezero', '30 method C')");
                cmd.add_option("--link-bytes", opt->link_bytes,
-                              "bound the UART transmit buffer (bytes; drains at 115200 baud)");
+                              "bound the UART transmit buffer (bytes; drains at 115200 baud)")
+                   ->check(cli::integer_in(0, std::int64_t{1} << 30));
                cmd.add_flag("--realtime", opt->realtime, "pace the simulation against the wall clock");
-               cmd.add_option("--speed", opt->speed, "real-time speed factor")->capture_default_str();
+               cmd.add_option("--speed", opt->speed, "real-time speed factor")
+                   ->capture_default_str()
+                   ->check(cli::real_in(0.0, 1e6, true));
                cmd.add_flag("--pty", opt->pty, "serve the unit on a pseudo-terminal (implies --realtime)");
                cmd.add_option("--can", opt->can, "also publish the CAN frames on this SocketCAN interface");
                cmd.add_option("--candump", opt->candump, "also write the CAN frames as a candump log");

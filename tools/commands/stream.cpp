@@ -4,7 +4,11 @@
 // the samples CSV as the samples arrive; --capture also keeps the raw byte stream, which
 // `wimu decode` and `wimu replay --verify` read later. Rows start once an info frame has given
 // the calibration (at most a second), so the CSV's first line is its calibration comment.
-// Ends after --seconds, on Ctrl-C, or with an error after --timeout seconds of silence.
+// Ends after --seconds, on Ctrl-C, or with an error after --timeout seconds of silence. Bytes
+// waiting on the port before it was opened are discarded. The outputs are written whole
+// (tools/output/atomic_file.hpp): they appear when the stream ends; when the unit goes silent
+// or the port fails, what was received is kept and the exit status is 1; with no frame at all
+// no file is written.
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -20,7 +24,10 @@
 #include "tools/capture/capture_reader.hpp"
 #include "tools/capture/samples_csv.hpp"
 #include "tools/cli/command_registry.hpp"
+#include "tools/cli/option_checks.hpp"
 #include "tools/csv/csv_writer.hpp"
+#include "tools/output/atomic_file.hpp"
+#include "tools/output/file_paths.hpp"
 
 namespace {
 
@@ -42,7 +49,7 @@ extern "C" void on_stream_signal(int) { g_stop = 1; }
 
 class LiveSamplesCsv {
  public:
-  explicit LiveSamplesCsv(const std::string& path) : writer_(path) {}
+  explicit LiveSamplesCsv(const std::string& path) : writer_(path, "samples CSV") {}
 
   void on_info(const protocol::InfoMessage& info) {
     rate_hz_ = info.sample_rate_hz;
@@ -88,14 +95,15 @@ class LiveSamplesCsv {
 };
 
 int run(const Options& opt) {
+  output::refuse_overlapping_paths({{"--port", opt.port}}, {{"--out", opt.out}, {"--capture", opt.capture}});
   hostsim::SerialPort port;
   std::string error;
   if (!port.open(opt.port, opt.baud, error)) throw Error(error);
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> raw(nullptr, std::fclose);
-  if (!opt.capture.empty()) {
-    raw.reset(std::fopen(opt.capture.c_str(), "wb"));
-    if (!raw) throw Error("cannot write capture " + opt.capture);
-  }
+  // Bytes that waited on the port before we opened it belong to an earlier reader's session
+  // (or a unit that was talking to nobody): they are not part of this recording.
+  port.discard_input();
+  std::unique_ptr<output::AtomicFile> raw;
+  if (!opt.capture.empty()) raw = std::make_unique<output::AtomicFile>(opt.capture, "capture");
   LiveSamplesCsv csv(opt.out);
   protocol::FrameDecoder decoder(protocol::kUnitToHostTypes);
   g_stop = 0;
@@ -104,25 +112,27 @@ int run(const Options& opt) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   auto last_frame = start;
+  std::size_t frames = 0;
+  // What was received is kept when the unit goes silent or the port fails later: the files
+  // are whole up to that point. With no frame at all there is nothing to keep: no file.
+  const auto keep_and_fail = [&](const std::string& message) {
+    if (frames == 0) throw Error(message + "; nothing written");
+    csv.finish();
+    if (raw) raw->commit();
+    throw Error(message + "; kept the " + std::to_string(csv.rows()) + " samples received before");
+  };
   std::uint8_t buffer[4096];
   std::vector<std::uint8_t> frame_bytes;
   while (g_stop == 0) {
     const auto now = Clock::now();
     if (opt.seconds > 0.0 && std::chrono::duration<double>(now - start).count() >= opt.seconds) break;
     if (std::chrono::duration<double>(now - last_frame).count() > opt.timeout_s) {
-      csv.finish();
-      throw Error(opt.port + ": no frame from the unit for " + std::to_string(opt.timeout_s) + " s");
+      keep_and_fail(opt.port + ": no frame from the unit for " + cli::format_limit(opt.timeout_s) + " s");
     }
     if (!port.wait_readable(100)) continue;
     const long n = port.read_some(buffer, sizeof buffer);
-    if (n < 0) {
-      csv.finish();
-      throw Error(opt.port + ": " + port.last_error());
-    }
-    if (raw && n > 0 && std::fwrite(buffer, 1, static_cast<std::size_t>(n), raw.get()) !=
-                            static_cast<std::size_t>(n)) {
-      throw Error("writing the capture failed");
-    }
+    if (n < 0) keep_and_fail(opt.port + ": " + port.last_error());
+    if (raw && n > 0) raw->write(buffer, static_cast<std::size_t>(n));
     for (long i = 0; i < n; ++i) {
       frame_bytes.push_back(buffer[i]);
       if (buffer[i] != protocol::kFrameDelimiter) continue;
@@ -131,12 +141,18 @@ int run(const Options& opt) {
       frame_bytes.clear();
       for (const auto& m : one.messages) {
         last_frame = Clock::now();
+        ++frames;
         if (const auto* info = std::get_if<protocol::InfoMessage>(&m.message)) csv.on_info(*info);
         if (const auto* s = std::get_if<protocol::SampleMessage>(&m.message)) csv.on_sample(*s);
       }
     }
   }
+  if (frames == 0) {
+    throw Error(opt.port + ": no frame from the unit before the end (" + (g_stop ? std::string("stopped") : "--seconds") +
+                "); nothing written");
+  }
   csv.finish();
+  if (raw) raw->commit();
   std::fprintf(stderr, "wimu stream: %zu samples from %s\n", csv.rows(), opt.port.c_str());
   return 0;
 }
@@ -147,11 +163,15 @@ WIMU_COMMAND(stream, "Read a live unit (or wimu sim --pty) and write the samples
              [](CLI::App& cmd) -> CommandRun {
                auto opt = std::make_shared<Options>();
                cmd.add_option("--port", opt->port, "serial device of the unit")->required();
-               cmd.add_option("--baud", opt->baud, "baud rate")->capture_default_str();
+               cmd.add_option("--baud", opt->baud, "baud rate")
+                   ->capture_default_str()
+                   ->check(cli::integer_in(1, 4000000));
                cmd.add_option("--out", opt->out, "samples CSV (default: stdout)");
                cmd.add_option("--capture", opt->capture, "also keep the raw byte stream here");
-               cmd.add_option("--seconds", opt->seconds, "stop after this long (0: until Ctrl-C)");
+               cmd.add_option("--seconds", opt->seconds, "stop after this long (0: until Ctrl-C)")
+                   ->check(cli::real_in(0.0, 1e9, false));
                cmd.add_option("--timeout", opt->timeout_s, "error after this long without a frame")
-                   ->capture_default_str();
+                   ->capture_default_str()
+                   ->check(cli::real_in(0.0, 1e6, true));
                return [opt] { return run(*opt); };
              });

@@ -1,5 +1,7 @@
 #include "tools/csv/csv_table.hpp"
 
+#include <sys/stat.h>
+
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -199,6 +201,10 @@ CsvTable parse_csv(std::string_view text, std::string source) {
 }
 
 CsvTable read_csv_file(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    throw CsvError(path + ": is a directory, not a CSV file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CsvError(path + ":0: cannot open the file");
   std::string content((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

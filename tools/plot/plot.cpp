@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "tools/cli/command_registry.hpp"
+#include "tools/output/atomic_file.hpp"
 
 namespace wimu::tools::plot {
 namespace {
@@ -26,6 +27,10 @@ void write_png(const Figure& figure, const std::string& png_path) {
   if (!gnuplot_available()) {
     throw Error("cannot plot " + png_path + ": gnuplot not found on PATH (install gnuplot-nox)");
   }
+  // gnuplot writes the temporary file of the output, which becomes the PNG only once gnuplot
+  // has succeeded (a failed or interrupted plot leaves no half-written PNG).
+  output::AtomicFile png(png_path, "plot");
+  if (png.is_stdout()) throw Error("a plot needs a file name, not -");
   char dir_template[] = "/tmp/wimu-plot-XXXXXX";
   if (mkdtemp(dir_template) == nullptr) throw Error("cannot create a temporary folder for a plot");
   const std::string dir = dir_template;
@@ -34,7 +39,7 @@ void write_png(const Figure& figure, const std::string& png_path) {
   {
     std::ofstream gp(script);
     gp << "set terminal pngcairo size " << figure.width_px << "," << figure.height_px << " font 'sans,10'\n";
-    gp << "set output " << quoted(png_path) << "\n";
+    gp << "set output " << quoted(png.writing_path()) << "\n";
     gp << "set title " << quoted(figure.title) << " noenhanced\n";
     gp << "set xlabel " << quoted(figure.x_label) << " noenhanced\n";
     gp << "set ylabel " << quoted(figure.y_label) << " noenhanced\n";
@@ -74,6 +79,7 @@ void write_png(const Figure& figure, const std::string& png_path) {
   std::remove((dir + "/err.txt").c_str());
   rmdir(dir.c_str());
   if (status != 0) throw Error("gnuplot failed on " + png_path + (error.empty() ? "" : ": " + error));
+  png.commit();
 }
 
 }  // namespace wimu::tools::plot
