@@ -6,13 +6,15 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <iostream>
 #include <memory>
 #include <stdexcept>
 
 #include "dsp/design/whitening_design.hpp"
 #include "tools/cli/command_registry.hpp"
+#include "tools/cli/option_checks.hpp"
+#include "tools/link/command_text.hpp"
+#include "tools/output/atomic_file.hpp"
+#include "tools/output/file_paths.hpp"
 #include "tools/identify/model_json.hpp"
 
 namespace {
@@ -27,6 +29,12 @@ struct Options {
 
 int run(const Options& o) {
   using namespace wimu::dsp::design;
+  wimu::tools::output::refuse_overlapping_paths({{"MODEL", o.model}}, {{"--out", o.out}});
+  if (!o.dc && !(o.unity_hz <= o.fs_hz / 2.0)) {
+    throw wimu::tools::Error("--unity-hz " + wimu::tools::cli::format_limit(o.unity_hz) + " is above the Nyquist "
+                             "frequency: give a value in (0, " + wimu::tools::cli::format_limit(o.fs_hz / 2.0) +
+                             "] Hz for --fs " + wimu::tools::cli::format_limit(o.fs_hz));
+  }
   const NoiseModel model = wimu::tools::identify::read_model_json(o.model);
   WhiteningDesignOptions options{o.fs_hz, o.dc ? 0.0 : o.unity_hz};
   WhiteningDesign d;
@@ -44,6 +52,13 @@ int run(const Options& o) {
   std::printf("  b0 = %.9f  b1 = %.9f  a1 = %.9f  (digital zero %.6f, pole %.6f)\n", d.coefficients.b0, d.coefficients.b1,
               d.coefficients.a1, d.zero_z, d.pole_z);
   std::printf("  DC gain %.5f, gain at %.1f Hz %.5f\n", d.dc_gain, o.fs_hz / 2, d.nyquist_gain);
+  // The quantised filter must also be one the unit accepts (DC gain range, settings_validation).
+  std::string unit_problem;
+  if (d.q29_usable) unit_problem = wimu::tools::whitening_problem(d.q29);
+  if (!unit_problem.empty()) {
+    d.q29_usable = false;
+    d.q29_problem = unit_problem.c_str();
+  }
   if (d.q29_usable) {
     std::printf("  Q2.29: b0 = %d  b1 = %d  a1 = %d  (DC gain as quantised %.6f)\n", d.q29.b0_q29, d.q29.b1_q29,
                 d.q29.a1_q29, d.q29_dc_gain);
@@ -74,14 +89,9 @@ int run(const Options& o) {
   } else {
     j["q29_problem"] = d.q29_problem;
   }
-  const std::string text = j.dump(2) + "\n";
-  if (o.out.empty() || o.out == "-") {
-    std::cout << text;
-  } else {
-    std::ofstream f(o.out);
-    f << text;
-    if (!f) throw wimu::tools::Error("cannot write " + o.out);
-  }
+  wimu::tools::output::AtomicFile out(o.out.empty() ? "-" : o.out, "filter JSON");
+  out.write(j.dump(2) + "\n");
+  out.commit();
   return 0;
 }
 
@@ -91,8 +101,10 @@ WIMU_COMMAND(design, "whitening filter for an identified noise model (doubles an
              [](CLI::App& cmd) -> wimu::tools::CommandRun {
                auto o = std::make_shared<Options>();
                cmd.add_option("MODEL", o->model, "model JSON from wimu identify")->required();
-               cmd.add_option("--fs", o->fs_hz, "sample rate of the filter [Hz]")->check(CLI::PositiveNumber);
-               auto* unity = cmd.add_option("--unity-hz", o->unity_hz, "frequency of unity gain [Hz]");
+               cmd.add_option("--fs", o->fs_hz, "sample rate of the filter [Hz]")
+                   ->check(wimu::tools::cli::real_in(0.0, 1e6, true));
+               auto* unity = cmd.add_option("--unity-hz", o->unity_hz, "frequency of unity gain [Hz]")
+                                 ->check(wimu::tools::cli::real_in(0.0, 1e6, true));
                cmd.add_flag("--dc", o->dc, "unity gain at DC (keeps step heights)")->excludes(unity);
                cmd.add_option("--out", o->out, "write the filter JSON here (default stdout)");
                return [o] { return run(*o); };

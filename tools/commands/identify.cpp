@@ -4,18 +4,21 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <string>
 
 #include "dsp/design/whitening_design.hpp"
 #include "tools/cli/command_registry.hpp"
+#include "tools/cli/option_checks.hpp"
 #include "tools/csv/csv_writer.hpp"
 #include "tools/identify/allan.hpp"
 #include "tools/identify/analyses.hpp"
 #include "tools/identify/identification.hpp"
 #include "tools/identify/input_loader.hpp"
 #include "tools/identify/model_json.hpp"
+#include "tools/identify/model_usability.hpp"
+#include "tools/output/atomic_file.hpp"
+#include "tools/output/file_paths.hpp"
 #include "tools/plot/allan_figure.hpp"
 #include "tools/plot/plot.hpp"
 
@@ -116,6 +119,13 @@ void plots(const std::string& prefix, const Preprocessed& p, const IdentifyResul
 }
 
 int run(const Options& o) {
+  output::refuse_overlapping_paths({{"INPUT", o.input}},
+                                   {{"--json", o.json_out},
+                                    {"--windows-out", o.windows_out},
+                                    {"--preprocessed-out", o.preprocessed_out},
+                                    {"--ma-sweep-out", o.ma_sweep_out},
+                                    {"--plot", o.plot_prefix.empty() ? "" : o.plot_prefix + "-spectrum.png"},
+                                    {"--plot", o.plot_prefix.empty() ? "" : o.plot_prefix + "-allan.png"}});
   LoadedInput input = load_input(o.input);
   Preprocessed data;
   try {
@@ -164,15 +174,25 @@ int run(const Options& o) {
   if (s.exact_invalid) std::printf("  exact map undefined (b/a <= 0 or C <= 0) in %zu window(s)\n", s.exact_invalid);
 
   const MapChoice choice = o.map == "bilinear" ? MapChoice::bilinear : MapChoice::exact;
+  const ModelUsability usability = assess_model(s, choice);
+  if (usability.usable) {
+    std::printf("\nmodel (%s map): usable\n", o.map.c_str());
+  } else {
+    std::printf("\nmodel (%s map): NOT USABLE\n", o.map.c_str());
+    for (const auto& p : usability.problems) std::printf("  - %s\n", p.c_str());
+    std::printf("  what to do: %s\n", usability.advice.c_str());
+  }
   if (!o.json_out.empty()) {
-    std::ofstream j(o.json_out);
-    j << model_json(result, data, o.input, choice);
-    if (!j) throw Error("cannot write " + o.json_out);
+    output::AtomicFile j(o.json_out, "model JSON");
+    j.write(model_json(result, data, o.input, choice));
+    j.commit();
   }
   if (!o.windows_out.empty()) write_windows(o.windows_out, result);
   if (!o.preprocessed_out.empty()) write_preprocessed(o.preprocessed_out, data);
 
-  if (o.surrogate) {
+  if (o.surrogate && !usability.usable) {
+    std::printf("\nsurrogate data: skipped (no usable model to whiten with)\n");
+  } else if (o.surrogate) {
     wimu::dsp::design::NoiseModel model{choice == MapChoice::exact ? s.tau_s.exact.mean : s.tau_s.bilinear.mean,
                                         choice == MapChoice::exact ? s.sigma_c_m.exact.mean : s.sigma_c_m.bilinear.mean,
                                         choice == MapChoice::exact ? s.sigma_u_m.exact.mean : s.sigma_u_m.bilinear.mean,
@@ -189,7 +209,7 @@ int run(const Options& o) {
                 sur.a_minus_b.t, sur.a_minus_b.p,
                 sur.cancellation ? "zero-pole cancellation (p > 0.1)" : "NO cancellation (p <= 0.1)");
   }
-  if (o.ma_sweep) {
+  if (o.ma_sweep || !o.ma_sweep_out.empty()) {
     auto sweep = ma_sweep(data);
     std::printf("\nmoving-average sweep (figure 5), decimation by %d:\n     M  total_sd  1/sqrt(M)  sigma_c  sigma_u  white\n",
                 data.decimation);
@@ -209,6 +229,11 @@ int run(const Options& o) {
     }
   }
   if (!o.plot_prefix.empty()) plots(o.plot_prefix, data, result);
+  if (!usability.usable) {
+    std::fprintf(stderr, "wimu identify: %s: no usable noise model (exit %d); %s\n", o.input.c_str(),
+                 kExitNoUsableModel, usability.advice.c_str());
+    return kExitNoUsableModel;
+  }
   return 0;
 }
 
@@ -226,11 +251,12 @@ WIMU_COMMAND(identify, "ARMA(1,1) noise identification of a static recording (th
                cmd.add_option("--map", o->map, "map for the JSON's top-level numbers and the surrogate filter")
                    ->check(CLI::IsMember({"exact", "bilinear"}));
                cmd.add_flag("--surrogate", o->surrogate, "whiten, identify again, test zero-pole cancellation");
-               cmd.add_option("--unity-hz", o->unity_hz, "unity-gain frequency of the surrogate's filter");
+               cmd.add_option("--unity-hz", o->unity_hz, "unity-gain frequency of the surrogate's filter")
+                   ->check(cli::real_in(0.0, 1e6, true));
                cmd.add_flag("--ma-sweep", o->ma_sweep, "the M = 1..256 moving-average sweep (figure 5)");
                cmd.add_option("--ma-sweep-out", o->ma_sweep_out, "write the sweep as CSV");
                cmd.add_flag("--no-order-check", o->no_order_check, "skip the FPE comparison with higher orders");
                cmd.add_flag("--quiet", o->quiet, "no per-window table on stdout");
-               cmd.add_option("--window", o->window, "fitted samples per window")->check(CLI::Range(30, 100000));
+               cmd.add_option("--window", o->window, "fitted samples per window")->check(cli::integer_in(30, 100000));
                return [o] { return run(*o); };
              });

@@ -1,13 +1,12 @@
 #include "tools/identify/input_loader.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <variant>
 
 #include "drivers/bmp085/bmp085_calibration.hpp"
 #include "drivers/bmp085/bmp085_compensation.hpp"
@@ -15,8 +14,12 @@
 #include "dsp/isa_altitude.hpp"
 #include "dsp/reference/isa_altitude_reference.hpp"
 #include "firmware/sample_flags.hpp"
+#include "firmware/settings/settings.hpp"
 #include "tools/cli/command_registry.hpp"
+#include "tools/capture/capture_reader.hpp"
+#include "tools/capture/samples_csv.hpp"
 #include "tools/csv/csv_table.hpp"
+#include "tools/output/file_paths.hpp"
 
 namespace wimu::tools::identify {
 namespace {
@@ -101,7 +104,11 @@ bool looks_binary(const std::string& path) {
 }
 
 LoadedInput load_csv_input(const std::string& path) {
-  const CsvTable table = csv::read_csv_file(path);
+  output::require_input_file(path, "input file");
+  return load_csv_table(csv::read_csv_file(path));
+}
+
+LoadedInput load_csv_table(const CsvTable& table) {
   LoadedInput out;
   const bool has_alt = table.has_column("altitude_m");
   const bool has_raw = table.has_column("ut") && table.has_column("up") && table.has_column("oss");
@@ -200,36 +207,40 @@ LoadedInput load_csv_input(const std::string& path) {
 }
 
 LoadedInput load_input(const std::string& path) {
+  output::require_input_file(path, "input file");
   if (!looks_binary(path)) return load_csv_input(path);
-  // A capture: decode it with this executable's own `decode`, so the framing stays in one place.
-  char temp[] = "/tmp/wimu-identify-XXXXXX";
-  const int fd = mkstemp(temp);
-  if (fd < 0) throw Error("cannot create a temporary file");
-  close(fd);
-  const std::string csv_path = std::string(temp) + ".csv";
-  std::remove(temp);
-  // The shell would see its own /proc/self/exe: resolve ours first.
-  char self[4096];
-  const ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
-  if (len <= 0) throw Error("cannot find the wimu executable to decode a capture");
-  self[len] = '\0';
-  const std::string command = "'" + std::string(self) + "' decode '" + path + "' --out '" + csv_path + "'";
-  if (path.find('\'') != std::string::npos) throw Error(path + ": quote in a capture path is not supported");
-  const int status = std::system(command.c_str());
-  if (status != 0) {
-    std::remove(csv_path.c_str());
-    throw Error(path + ":0: a capture (binary) file, and `wimu decode` failed on it");
+  // A capture: decoded in memory by the code of `wimu decode` and read as the samples CSV it
+  // writes, so the two agree; messages name the capture and the line of that CSV.
+  const capture::Capture cap = capture::read_capture_file(path);
+  if (cap.stats.samples == 0) {
+    throw Error(path + ": a capture (binary) file with no valid sample frame (" + capture::describe(cap.stats) + ")");
   }
-  LoadedInput out;
-  try {
-    out = load_csv_input(csv_path);
-  } catch (...) {
-    std::remove(csv_path.c_str());
-    throw;
+  std::string text;
+  if (const auto* info = capture::latest_calibrated_info(cap)) text += "# " + capture::calibration_comment(*info) + "\n";
+  const auto& columns = capture::samples_csv_columns();
+  for (std::size_t i = 0; i < columns.size(); ++i) text += (i ? "," : "") + columns[i];
+  text += "\n";
+  std::uint16_t rate_hz = fw::settings::kSampleRateHz;
+  for (const auto& m : cap.messages) {
+    if (const auto* info = std::get_if<fw::protocol::InfoMessage>(&m.message)) {
+      rate_hz = info->sample_rate_hz;
+      break;
+    }
   }
-  std::remove(csv_path.c_str());
+  for (const auto& m : cap.messages) {
+    if (const auto* info = std::get_if<fw::protocol::InfoMessage>(&m.message)) {
+      rate_hz = info->sample_rate_hz;
+      continue;
+    }
+    const auto* sample = std::get_if<fw::protocol::SampleMessage>(&m.message);
+    if (sample == nullptr) continue;
+    const auto cells = capture::samples_csv_cells(*sample, rate_hz);
+    for (std::size_t i = 0; i < cells.size(); ++i) text += (i ? "," : "") + cells[i];
+    text += "\n";
+  }
+  LoadedInput out = load_csv_table(csv::parse_csv(text, path + " (line of its `wimu decode` CSV)"));
   out.kind = InputKind::capture;
-  out.notes.insert(out.notes.begin(), "format: capture (decoded by `wimu decode`)");
+  out.notes.insert(out.notes.begin(), "format: capture (decoded as `wimu decode` does: " + capture::describe(cap.stats) + ")");
   return out;
 }
 

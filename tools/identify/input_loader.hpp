@@ -1,6 +1,6 @@
 // Reads a static recording in any of the formats of the file contract and turns it into
 // pressure altitude in metres against time (docs/identification.md):
-//   capture      : not text (binary frames) -> decoded by `wimu decode` -> samples CSV
+//   capture      : not text (binary frames) -> decoded as `wimu decode` does -> samples CSV
 //   samples CSV  : altitude_m as the firmware computed it; samples whose flags carry kNoData
 //                  (firmware/sample_flags.hpp) are skipped (they become gaps)
 //   raw CSV      : ut, up, oss and the "# bmp085 calibration:" comment -> the driver's integer
@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "tools/csv/csv_table.hpp"
 #include "tools/identify/preprocess.hpp"
 
 namespace wimu::tools::identify {
@@ -35,12 +36,13 @@ struct LoadedInput {
 // True when the file's first bytes are not text (a capture).
 bool looks_binary(const std::string& path);
 
-// Loads a CSV input (throws wimu::tools::Error, naming file and line, on bad input). A capture
-// must be decoded first (load_input does that through `decode_capture`).
+// Loads a CSV input (throws wimu::tools::Error, naming file and line, on bad input; a
+// directory is refused with its path). A capture must be decoded first (load_input does).
 LoadedInput load_csv_input(const std::string& path);
+LoadedInput load_csv_table(const csv::CsvTable& table);
 
-// Any input: a capture is turned into a samples CSV by running `wimu decode` (this executable,
-// /proc/self/exe) into a temporary file.
+// Any input: a capture is decoded in memory (tools/capture, the code of `wimu decode`) into
+// the samples CSV text and read from there; messages name the capture.
 LoadedInput load_input(const std::string& path);
 
 }  // namespace wimu::tools::identify

@@ -6,6 +6,8 @@
 #include <fstream>
 
 #include "tools/cli/command_registry.hpp"
+#include "tools/identify/model_usability.hpp"
+#include "tools/output/file_paths.hpp"
 
 namespace wimu::tools::identify {
 namespace {
@@ -34,9 +36,14 @@ std::string model_json(const IdentifyResult& result, const Preprocessed& data, c
   const IdentifySummary& s = result.summary;
   const bool exact = top_level == MapChoice::exact;
   auto pick = [exact](const QuantitySummary& q) { return exact ? q.exact : q.bilinear; };
+  const ModelUsability usability = assess_model(s, top_level);
   json j;
   j["input"] = input;
   j["map"] = exact ? "exact" : "bilinear";
+  // Read by `wimu design` before any number: a model identify could not make is refused.
+  j["usable"] = usability.usable;
+  j["problems"] = usability.problems;
+  if (!usability.usable) j["advice"] = usability.advice;
   j["tau_s"] = number_or_null(pick(s.tau_s).mean);
   j["sigma_c_m"] = number_or_null(pick(s.sigma_c_m).mean);
   j["sigma_u_m"] = number_or_null(pick(s.sigma_u_m).mean);
@@ -93,6 +100,7 @@ std::string model_json(const IdentifyResult& result, const Preprocessed& data, c
 }
 
 dsp::design::NoiseModel read_model_json(const std::string& path) {
+  output::require_input_file(path, "model JSON");
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open the model JSON");
   json j;
@@ -101,8 +109,26 @@ dsp::design::NoiseModel read_model_json(const std::string& path) {
   } catch (const json::exception& e) {
     throw Error(path + ": not JSON: " + e.what());
   }
+  if (!j.is_object()) throw Error(path + ": not a model JSON object (write it with wimu identify --json)");
+  if (j.contains("usable") && j["usable"].is_boolean() && !j["usable"].get<bool>()) {
+    std::string why;
+    if (j.contains("problems") && j["problems"].is_array()) {
+      for (const auto& p : j["problems"]) {
+        if (p.is_string()) why += (why.empty() ? "" : "; ") + p.get<std::string>();
+      }
+    }
+    std::string advice = j.contains("advice") && j["advice"].is_string() ? j["advice"].get<std::string>() : "";
+    throw Error(path + ": wimu identify found no usable model in " +
+                (j.contains("input") && j["input"].is_string() ? j["input"].get<std::string>() : "its input") +
+                (why.empty() ? "" : " (" + why + ")") + (advice.empty() ? "" : "; " + advice));
+  }
   auto get = [&](const char* key) {
-    if (!j.is_object() || !j.contains(key)) throw Error(path + ": missing key '" + std::string(key) + "'");
+    if (!j.contains(key)) throw Error(path + ": missing key '" + std::string(key) + "'");
+    if (j[key].is_null()) {
+      throw Error(path + ": key '" + std::string(key) + "' is null: the identification gave no value for it (" +
+                  "the map is undefined for every window); try `wimu identify --map bilinear`, or a longer "
+                  "static recording");
+    }
     if (!j[key].is_number()) throw Error(path + ": key '" + std::string(key) + "' is not a number");
     const double v = j[key].get<double>();
     if (!std::isfinite(v)) throw Error(path + ": key '" + std::string(key) + "' is not finite");

@@ -128,8 +128,16 @@ if real_dir and os.path.isdir(real_dir):
     for name in sorted(os.listdir(real_dir)):
         if not name.endswith(".csv"):
             continue
-        r = run("identify", os.path.join(real_dir, name), "--quiet")
-        check(r.returncode == 0, f"real recording {name}: {r.stderr}")
+        model_json = os.path.join(work, "real-" + name + ".json")
+        r = run("identify", os.path.join(real_dir, name), "--quiet", "--json", model_json)
+        # The exact map is undefined in most windows of some BMP180 recordings (b/a <= 0): that
+        # model is not usable (exit 3), the JSON says so and points to the bilinear map, which is.
+        check(r.returncode in (0, 3), f"real recording {name}: {r.stderr}")
+        if r.returncode == 3:
+            j = json.load(open(model_json))
+            check(j["usable"] is False and "--map bilinear" in j["advice"], f"{name}: unusable model explained: {j}")
+            rb = run("identify", os.path.join(real_dir, name), "--quiet", "--map", "bilinear")
+            check(rb.returncode == 0, f"real recording {name} with --map bilinear: {rb.stderr}")
         if name.startswith("bmp180"):
             check("interpolation" in r.stdout, f"{name}: says it was resampled")
         if name.startswith("ms5611"):
