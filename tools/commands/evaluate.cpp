@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "tools/cli/command_registry.hpp"
+#include "tools/cli/option_checks.hpp"
+#include "tools/output/file_paths.hpp"
 #include "tools/identify/evaluation.hpp"
 #include "tools/plot/plot.hpp"
 
@@ -25,6 +27,9 @@ struct Options {
 };
 
 int run(const Options& o) {
+  std::vector<output::NamedPath> inputs{{"--truth", o.truth}};
+  for (const auto& e : o.estimates) inputs.push_back({"--estimate", e});
+  output::refuse_overlapping_paths(inputs, {{"--plot", o.plot}});
   const TruthTrack truth = read_truth_csv(o.truth);
   plot::Figure figure;
   figure.title = "Tracking against the truth";
@@ -65,6 +70,6 @@ WIMU_COMMAND(evaluate, "RMSE, plateau statistics and lag of estimates against th
                cmd.add_option("--truth", o->truth, "truth CSV from wimu sim")->required();
                cmd.add_option("--estimate", o->estimates, "samples CSV (repeat for several methods)")->required();
                cmd.add_option("--plot", o->plot, "write a PNG of the tracking against the truth");
-               cmd.add_option("--max-lag-s", o->max_lag_s, "longest delay searched [s]")->check(CLI::Range(0.0, 60.0));
+               cmd.add_option("--max-lag-s", o->max_lag_s, "longest delay searched [s]")->check(wimu::tools::cli::real_in(0.0, 60.0, false));
                return [o] { return run(*o); };
              });

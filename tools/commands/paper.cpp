@@ -28,6 +28,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -36,6 +37,8 @@
 #include <vector>
 
 #include "tools/cli/command_registry.hpp"
+#include "tools/cli/option_checks.hpp"
+#include "tools/output/atomic_file.hpp"
 #include "tools/csv/csv_table.hpp"
 #include "tools/plot/plot.hpp"
 
@@ -267,8 +270,8 @@ std::vector<MethodScore> parse_evaluate(const std::string& step, const std::stri
 // one time segment: estimate samples outside the truth's span are skipped by it.
 void write_truth_slice(const std::string& in_path, const std::string& out_path, double begin_s, double end_s) {
   std::ifstream in(in_path);
-  std::ofstream out(out_path);
-  if (!in || !out) throw Error("cannot slice the truth " + in_path + " into " + out_path);
+  if (!in) throw Error("cannot slice the truth " + in_path + " into " + out_path);
+  std::ostringstream out;
   std::string line;
   bool header = true;
   std::size_t kept = 0;
@@ -285,9 +288,11 @@ void write_truth_slice(const std::string& in_path, const std::string& out_path, 
       ++kept;
     }
   }
-  if (!out) throw Error("cannot write " + out_path);
   if (kept < 2) throw Error(in_path + ": fewer than 2 truth rows in " + std::to_string(begin_s) + ".." +
                             std::to_string(end_s) + " s");
+  output::AtomicFile file(out_path, "truth slice");
+  file.write(out.str());
+  file.commit();
 }
 
 // ---- Formatting ---------------------------------------------------------------------------------
@@ -508,9 +513,9 @@ int run(const Options& o) {
   {
     nlohmann::json model{{"tau_s", tau}, {"sigma_c_m", sc}, {"sigma_u_m", su}, {"sigma_u_period_s", 0.1},
                          {"note", "mean of the day-1 static models (exact map), written by wimu paper"}};
-    std::ofstream m(work + "/model-day1.json");
-    m << model.dump(2) << "\n";
-    if (!m) throw Error("cannot write " + work + "/model-day1.json");
+    output::AtomicFile m(work + "/model-day1.json", "model JSON");
+    m.write(model.dump(2) + "\n");
+    m.commit();
   }
   const std::string filter = work + "/filter.json";
   steps.run("design", {"design", work + "/model-day1.json", "--out", filter});
@@ -788,9 +793,9 @@ int run(const Options& o) {
      << "Methods B and C against the truth over the four 2-minute segments (`wimu evaluate --plot`).\n";
 
   const std::string report = o.out + "/report.md";
-  std::ofstream out(report);
-  out << md.str();
-  if (!out) throw Error("cannot write " + report);
+  output::AtomicFile out(report, "report");
+  out.write(md.str());
+  out.commit();
   std::printf("report: %s (%.0f s)\n", report.c_str(), elapsed_s);
   return 0;
 }
@@ -801,7 +806,9 @@ WIMU_COMMAND(paper, "reproduce the paper's tables 1-6 and figures 1, 4-7 in simu
              [](CLI::App& cmd) -> wimu::tools::CommandRun {
                auto o = std::make_shared<Options>();
                cmd.add_option("--out", o->out, "folder for report.md, the PNGs and work/")->capture_default_str();
-               cmd.add_option("--seed", o->seed, "first seed (recording i uses seed + i)")->capture_default_str();
+               cmd.add_option("--seed", o->seed, "first seed (recording i uses seed + i)")
+                   ->capture_default_str()
+                   ->check(wimu::tools::cli::integer_in(0, std::numeric_limits<long long>::max()));
                cmd.add_flag("--quick", o->quick, "90 s static recordings instead of 10 minutes (for the test)");
                return [o] { return run(*o); };
              });

@@ -137,6 +137,11 @@ for cmd in (["stream", "--port", "/dev/null"], ["send", "--port", "/dev/null", "
                     path("s.csv") if cmd[0] == "stream" else "115200")
             check(r.returncode != 0 and opt in r.stderr, f"{cmd[0]} {opt} {value} refused: {r.stderr.strip()}")
             check(listing() == before, f"{cmd[0]} {opt} {value}: no file")
+r = run("evaluate", "--truth", truth, "--estimate", path("decoded-for-evaluate.csv"), "--max-lag-s", "nan")
+check(r.returncode != 0 and "--max-lag-s" in r.stderr, "evaluate --max-lag-s nan refused: " + r.stderr.strip())
+r = run("paper", "--seed", "-1", "--out", path("paper-out"))
+check(r.returncode != 0 and "--seed" in r.stderr and not os.path.exists(path("paper-out")),
+      "paper --seed -1 refused: " + r.stderr.strip())
 r = run("design", model, "--fs", "0")
 check(r.returncode != 0 and "(0, 1000000]" in r.stderr and "1.79769" not in r.stderr,
       "design --fs 0 prints a readable range: " + r.stderr.strip())
@@ -200,6 +205,7 @@ same = [
     (["identify", static_csv, "--windows-out", static_csv], static_csv),
     (["allan", static_csv, "--out", static_csv], static_csv),
     (["design", model, "--out", model], model),
+    (["evaluate", "--truth", truth, "--estimate", decoded, "--plot", decoded], decoded),
 ]
 os.link(capture, path("in-link.bin"))
 same.append((["decode", path("in-link.bin"), "--out", capture], capture))
