@@ -1,8 +1,11 @@
-// `wimu can-dump IFACE [--out SAMPLES.csv] [--timeout S] [--count N] [--node ID]`: receives
-// the unit's CAN frames on a SocketCAN interface and writes its samples as the samples CSV
-// (the columns CAN carries; seq, ut and up empty). Ends after --count samples, after --timeout
-// seconds without a WIMU frame, or on Ctrl-C. A missing or down interface, or no unit on the
-// bus within the timeout, is a one-line error and exit status 1; it never hangs.
+// `wimu can-dump IFACE [--out SAMPLES.csv] [--timeout S] [--count N] [--node ID]
+// [--ready-file PATH]`: receives the unit's CAN frames on a SocketCAN interface and writes its
+// samples as the samples CSV (the columns CAN carries; seq, ut and up empty). Ends after
+// --count samples, after --timeout seconds without a WIMU frame, or on Ctrl-C. A missing or
+// down interface, or no unit on the bus within the timeout, is a one-line error and exit
+// status 1; it never hangs. --ready-file is created once the socket is bound: from then on
+// every frame on the bus is queued for it, so a sender started after the file exists is never
+// missed (a script waits for the file, not for a guessed delay).
 #include <CLI/CLI.hpp>
 
 #include <chrono>
@@ -14,6 +17,7 @@
 #include "hostsim/socketcan_bus.hpp"
 #include "tools/can/can_sample_decoder.hpp"
 #include "tools/can/can_samples_csv.hpp"
+#include "tools/can/ready_file.hpp"
 #include "tools/cli/command_registry.hpp"
 
 namespace {
@@ -24,6 +28,7 @@ struct Options {
   double timeout_s = 5.0;
   std::uint64_t count = 0;  // 0: no limit
   unsigned node_id = 0;     // 0: any node
+  std::string ready_file;   // empty: none
 };
 
 volatile std::sig_atomic_t g_interrupted = 0;
@@ -39,6 +44,9 @@ int run(const Options& opt) {
   }
   // A large receive buffer: the simulator may send far faster than real time.
   wimu::hostsim::SocketCanBus bus(opt.interface_name, 8 << 20);
+  if (!opt.ready_file.empty()) {
+    wimu::tools::can::write_ready_file(opt.ready_file, opt.interface_name + "\n");
+  }
   wimu::tools::can::CanSampleDecoder decoder(static_cast<std::uint8_t>(opt.node_id));
   std::unique_ptr<wimu::tools::can::CanSamplesCsv> csv;  // opened on the first sample
 
@@ -107,5 +115,9 @@ WIMU_COMMAND(can_dump, "receive the unit's CAN frames (SocketCAN) and write the 
                               "seconds without a WIMU frame before stopping (default 5)");
                cmd.add_option("--count", opt->count, "stop after N samples");
                cmd.add_option("--node", opt->node_id, "only this node id (default: any)");
+               cmd.add_option("--ready-file", opt->ready_file,
+                              "create this file (holding IFACE) once the socket is bound and "
+                              "receiving; a script waits for it before starting the sender "
+                              "(remove it first: it is not removed at exit)");
                return [opt] { return run(*opt); };
              });
