@@ -2,22 +2,50 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "hostsim/serial_port.hpp"
+#include "tests/support/timeout_scale.hpp"
 
 namespace wimu::hostsim {
 namespace {
 
-std::vector<std::uint8_t> read_for(SerialPort& port, std::size_t want, int max_tries = 100) {
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+// The bound for bytes that are on their way: it only turns a lost byte into a failure
+// (wait_readable returns as soon as bytes are there), so it is generous and scaled.
+milliseconds arrival_bound() { return test::scaled_bound(milliseconds(5000)); }
+
+// Reads until `want` bytes came or `bound` passed.
+std::vector<std::uint8_t> read_for(SerialPort& port, std::size_t want, milliseconds bound) {
   std::vector<std::uint8_t> got;
-  for (int tries = 0; tries < max_tries && got.size() < want; ++tries) {
-    port.wait_readable(20);
+  const auto deadline = Clock::now() + bound;
+  while (got.size() < want) {
+    const auto left = std::chrono::duration_cast<milliseconds>(deadline - Clock::now());
+    if (left.count() <= 0) break;
+    port.wait_readable(static_cast<int>(left.count()));
     std::uint8_t buf[4096];
     const long n = port.read_some(buf, sizeof buf);
     EXPECT_GE(n, 0) << port.last_error();
     if (n > 0) got.insert(got.end(), buf, buf + n);
+  }
+  return got;
+}
+
+// Reads the pty's master side until `want` bytes came or `bound` passed. PtyLink::read never
+// blocks and offers nothing to wait on: it is polled, the bytes' arrival ends the loop.
+std::vector<std::uint8_t> read_for(PtyLink& pty, std::size_t want, milliseconds bound) {
+  std::vector<std::uint8_t> got;
+  const auto deadline = Clock::now() + bound;
+  std::uint8_t buf[64];
+  while (got.size() < want && Clock::now() < deadline) {
+    const std::size_t n = pty.read(buf, sizeof buf);
+    got.insert(got.end(), buf, buf + n);
+    if (n == 0) std::this_thread::sleep_for(milliseconds(1));  // the poll interval
   }
   return got;
 }
@@ -36,18 +64,17 @@ TEST(PtyLink, OpensAndCarriesBinaryBytesBothWaysThroughASerialPort) {
   // Raw: 0x00, CR, LF, ^C, ^D and 0xFF pass unchanged, nothing is echoed back.
   const std::vector<std::uint8_t> frame{0x00, 0x0D, 0x0A, 0x03, 0x04, 0xFF, 0x11, 0x13, 0x00};
   ASSERT_EQ(pty.write(frame.data(), frame.size()), frame.size());
-  EXPECT_EQ(read_for(port, frame.size()), frame);
+  EXPECT_EQ(read_for(port, frame.size(), arrival_bound()), frame);
 
   const std::vector<std::uint8_t> command{0x00, 0x05, 0x7F, 0x0D, 0x00};
-  ASSERT_TRUE(port.write_all(command.data(), command.size(), 1000)) << port.last_error();
-  std::vector<std::uint8_t> got;
-  for (int tries = 0; tries < 100 && got.size() < command.size(); ++tries) {
-    const std::size_t n = pty.read(buf, sizeof buf);
-    got.insert(got.end(), buf, buf + n);
-    if (n == 0) port.wait_readable(10);  // just a short sleep
-  }
-  EXPECT_EQ(got, command);
-  EXPECT_EQ(read_for(port, 1, 5).size(), 0u) << "nothing echoed";
+  ASSERT_TRUE(port.write_all(command.data(), command.size(),
+                              static_cast<int>(arrival_bound().count())))
+      << port.last_error();
+  EXPECT_EQ(read_for(pty, command.size(), arrival_bound()), command);
+  // An absence can only be looked for during a window; a slow machine makes an echo later,
+  // so the window scales too. It cannot fail a correct link, only miss a late echo.
+  EXPECT_EQ(read_for(port, 1, test::scaled_bound(milliseconds(100))).size(), 0u)
+      << "nothing echoed";
 }
 
 TEST(PtyLink, WithoutAReaderItBuffersThenRefusesInsteadOfBlocking) {
@@ -65,10 +92,9 @@ TEST(PtyLink, WithoutAReaderItBuffersThenRefusesInsteadOfBlocking) {
   // A late reader gets the kept bytes.
   SerialPort port;
   ASSERT_TRUE(port.open(pty.slave_path(), 115200, error)) << error;
-  std::uint8_t buf[4096];
-  port.wait_readable(100);
-  EXPECT_GT(port.read_some(buf, sizeof buf), 0);
-  EXPECT_EQ(buf[0], 0x42);
+  const std::vector<std::uint8_t> got = read_for(port, 1, arrival_bound());
+  ASSERT_FALSE(got.empty());
+  EXPECT_EQ(got[0], 0x42);
 }
 
 TEST(SerialPort, ReportsBadDevicesAndRates) {

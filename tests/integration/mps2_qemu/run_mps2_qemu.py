@@ -13,6 +13,7 @@ the image computes its own, so every field, flags included, is compared.
 
   run_mps2_qemu.py --wimu PATH [--build-dir DIR] [--methods A,B,C] [--min-samples 3000]
                    [--no-build] [--timeout S] [--keep DIR]
+                   (--timeout: seconds per QEMU run, default 300 x WIMU_TEST_TIMEOUT_SCALE)
   run_mps2_qemu.py --smoke [--build-dir DIR]     bring-up image: UART text and exit status
 """
 import argparse
@@ -23,9 +24,11 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 sys.path.insert(0, os.path.join(ROOT, "tools"))
+sys.path.insert(0, os.path.join(ROOT, "tests", "support"))
 
 from m3profile import runner  # noqa: E402
 from m3profile.samples_compare import CompareError, compare_files  # noqa: E402
+from timeout_scale import scaled  # noqa: E402
 
 
 def smoke(build_dir, work, timeout_s):
@@ -98,7 +101,9 @@ def main():
     ap.add_argument("--wimu")
     ap.add_argument("--methods", default="A,B,C")
     ap.add_argument("--min-samples", type=int, default=3000)
-    ap.add_argument("--timeout", type=float, default=300.0)
+    # QEMU runs until the image exits through semihosting; the bound only turns a hang into
+    # a failure, and scales with WIMU_TEST_TIMEOUT_SCALE.
+    ap.add_argument("--timeout", type=float, help="seconds per QEMU run (default 300, scaled)")
     ap.add_argument("--no-build", action="store_true")
     ap.add_argument("--smoke", action="store_true")
     ap.add_argument("--jobs", type=int, default=2)
@@ -106,6 +111,8 @@ def main():
     args = ap.parse_args()
     start = time.monotonic()
     try:
+        if args.timeout is None:
+            args.timeout = scaled(300.0)
         if not args.no_build:
             targets = [runner.SMOKE_IMAGE[:-4]] if args.smoke else [runner.APP_IMAGE[:-4]]
             runner.configure_and_build(ROOT, "mps2-an385", args.build_dir, targets, args.jobs)

@@ -10,6 +10,7 @@
 #include "firmware/can/can_sample_assembler.hpp"
 #include "firmware/can/can_telemetry.hpp"
 #include "hostsim/socketcan_bus.hpp"
+#include "tests/support/timeout_scale.hpp"
 
 namespace {
 
@@ -64,10 +65,14 @@ int main(int argc, char** argv) {
         return fail("send refused at sample " + std::to_string(i));
       }
     }
+    // Every frame is already queued when the receiver starts: the bound only turns a lost
+    // frame into a failure instead of a hang.
+    const auto frame_bound_ms = static_cast<int>(
+        wimu::test::scaled_bound(std::chrono::milliseconds(2000)).count());
     wimu::fw::can::CanSampleAssembler assembler;
     std::uint32_t next = 0;
     wimu::bsp::CanFrame frame;
-    while (next < kSamples && receiver.wait_receive(frame, 2000)) {
+    while (next < kSamples && receiver.wait_receive(frame, frame_bound_ms)) {
       wimu::fw::can::CanDecoded decoded;
       if (wimu::fw::can::decode_frame(frame, decoded) != wimu::fw::can::DecodeResult::ok) {
         return fail("undecodable frame id " + std::to_string(frame.id));
@@ -90,7 +95,9 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     if (receiver.wait_receive(frame, 300)) return fail("unexpected extra frame");
     const auto waited = std::chrono::steady_clock::now() - t0;
-    if (waited > std::chrono::seconds(2)) return fail("wait_receive overran its timeout");
+    if (waited > wimu::test::scaled_bound(std::chrono::milliseconds(2000))) {
+      return fail("wait_receive(300 ms) overran its timeout");
+    }
 
     std::string got;
     if (!error_contains("nosuchcan0", "no network interface 'nosuchcan0'", got)) {

@@ -4,9 +4,13 @@
 Usage: test_altitude.py WIMU
 """
 import math
+import os
 import re
 import subprocess
 import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "support"))
+from timeout_scale import scaled  # noqa: E402
 
 T0, L, R, G = 288.15, 0.0065, 287.058, 9.80665
 
@@ -16,7 +20,8 @@ def isa(p, p0):
 
 
 def run(wimu, *args):
-    return subprocess.run([wimu, "altitude", *args], capture_output=True, text=True, timeout=30)
+    return subprocess.run([wimu, "altitude", *args], capture_output=True, text=True,
+                          timeout=scaled(30))
 
 
 def main():
