@@ -44,15 +44,22 @@ int run(const Options& opt) {
   }
   // A large receive buffer: the simulator may send far faster than real time.
   wimu::hostsim::SocketCanBus bus(opt.interface_name, 8 << 20);
-  if (!opt.ready_file.empty()) {
-    wimu::tools::can::write_ready_file(opt.ready_file, opt.interface_name + "\n");
-  }
   wimu::tools::can::CanSampleDecoder decoder(static_cast<std::uint8_t>(opt.node_id));
   std::unique_ptr<wimu::tools::can::CanSamplesCsv> csv;  // opened on the first sample
 
   g_interrupted = 0;
   auto previous_int = std::signal(SIGINT, on_interrupt);
   auto previous_term = std::signal(SIGTERM, on_interrupt);
+  // After the handlers: a script that stops the receiver once it is ready gets the summary.
+  if (!opt.ready_file.empty()) {
+    try {
+      wimu::tools::can::write_ready_file(opt.ready_file, opt.interface_name + "\n");
+    } catch (...) {
+      std::signal(SIGINT, previous_int);
+      std::signal(SIGTERM, previous_term);
+      throw;
+    }
+  }
   const auto timeout = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(opt.timeout_s));
   auto last_unit_frame = Clock::now();
