@@ -16,6 +16,8 @@ target_link_libraries(socketcan_roundtrip PRIVATE wimu_can)
 set_target_properties(socketcan_roundtrip PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 if(WIMU_SANITIZE)
+  # Not built by default here: only the release tree's copy runs (saves CI time).
+  set_target_properties(socketcan_roundtrip PROPERTIES EXCLUDE_FROM_ALL ON)
   set(WIMU_RELEASE_BUILD_DIR ${WIMU_SOURCE_ROOT}/build/release CACHE PATH
       "Build tree of preset release whose wimu and socketcan_roundtrip run in the SocketCAN VM")
   set(vm_binaries --build-release ${WIMU_RELEASE_BUILD_DIR}
