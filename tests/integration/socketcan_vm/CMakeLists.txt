@@ -32,6 +32,6 @@ add_test(NAME integration.socketcan_vm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_vm_test.sh
                  --work ${CMAKE_CURRENT_BINARY_DIR}/vm ${vm_binaries})
 # The bound covers a release build from scratch when nothing built it first; the VM itself
-# is bounded inside the script (600 s x WIMU_TEST_TIMEOUT_SCALE).
+# is bounded inside the script (900 s x WIMU_TEST_TIMEOUT_SCALE).
 set_tests_properties(integration.socketcan_vm PROPERTIES LABELS "vm;can" TIMEOUT 1500
                      RESOURCE_LOCK wimu_release_build)

@@ -183,8 +183,10 @@ now_cs() {
 }
 
 # How slow this VM is (TCG emulation, a loaded host): 10 starts of the release wimu, which
-# natively take well under 10 ms each. slowness = the time of one start in units of 10 ms
-# (at least 1), times the scale given from outside; every bound below is multiplied by it.
+# take a few ms each on an idle native machine, after one start that fills the page cache.
+# slowness = the time of one start in units of 10 ms (at least 1), times the scale given from
+# outside; the bounds on the waits below are multiples of it.
+wimu --help >/dev/null || bad "wimu --help"
 t0=$(now_cs)
 i=0
 while [ $i -lt 10 ]; do wimu --help >/dev/null || bad "wimu --help"; i=$((i + 1)); done
@@ -200,32 +202,42 @@ ip link set lo up
 ip link add dev vcan0 type vcan && ip link set vcan0 up || bad "vcan0"
 ip link add dev vcan1 type vcan || bad "vcan1"   # stays down
 
+# alive PID: the process runs (an ended child stays a zombie until waited for: not alive).
+alive() {
+  local pid comm state rest
+  read pid comm state rest 2>/dev/null < /proc/$1/stat && [ "$state" != Z ]
+}
+
 # wait_ready FILE PID LIMIT_S: true once FILE exists (the receiver is listening); false when
 # PID ended first or after LIMIT_S seconds. The poll interval only sets how soon the file is
 # seen; the ordering comes from the file.
 wait_ready() {
   local deadline=$(( $(now_cs) + $3 * 100 ))
   while [ ! -e "$1" ]; do
-    kill -0 "$2" 2>/dev/null || return 1
+    alive "$2" || return 1
     [ "$(now_cs)" -lt $deadline ] || return 1
     sleep 0.05
   done
 }
 
+# The bounds, which only turn a hang into a failure: a receiver binds within 2 s per unit of
+# slowness (200 times the length of one start), a sender's first frame comes within 5 s per
+# unit (can-dump --timeout).
+
 # 1. cansend -> wimu can-dump: the frames of the hand-written vector in
 # tests/firmware/can/test_can_codec.cpp, after a frame of some other node that can-dump must
 # ignore. --count 1 ends it on the sample; the timeout only bounds a failure.
 rm -f /tmp/cansend.ready
-wimu can-dump vcan0 --count 1 --timeout $((10 * slowness)) --out /tmp/cansend.csv \
+wimu can-dump vcan0 --count 1 --timeout $((5 * slowness)) --out /tmp/cansend.csv \
   --ready-file /tmp/cansend.ready 2>/tmp/cansend.err &
 dump=$!
-if wait_ready /tmp/cansend.ready $dump $((30 * slowness)); then
+if wait_ready /tmp/cansend.ready $dump $((2 * slowness)); then
   cansend vcan0 123#DEADBEEF
   cansend vcan0 190#780080FEFF010C0A
   cansend vcan0 290#7800407B00CD8B01
   cansend vcan0 390#787856341285FF00
 else
-  bad "can-dump did not report listening within $((30 * slowness)) s: $(cat /tmp/cansend.err)"
+  bad "can-dump ended or did not report listening within $((2 * slowness)) s: $(cat /tmp/cansend.err)"
   kill $dump 2>/dev/null
 fi
 wait $dump || bad "can-dump after cansend: $(cat /tmp/cansend.err)"
@@ -262,13 +274,13 @@ expect_error "no WIMU unit on vcan0: no frame within 1 s" 1 vcan0 --timeout 1
 # reference; the timeout only bounds a failure.
 if [ "$run_sim" = 1 ]; then
   rm -f /tmp/simdump.ready
-  wimu can-dump vcan0 --count $sim_samples --timeout $((10 * slowness)) --out /tmp/sim_can.csv \
+  wimu can-dump vcan0 --count $sim_samples --timeout $((5 * slowness)) --out /tmp/sim_can.csv \
     --ready-file /tmp/simdump.ready 2>/tmp/simdump.err &
   dump=$!
-  if wait_ready /tmp/simdump.ready $dump $((30 * slowness)); then
+  if wait_ready /tmp/simdump.ready $dump $((2 * slowness)); then
     wimu sim $sim_args --can vcan0 --out /dev/null 2>/tmp/sim.err || bad "wimu sim --can: $(cat /tmp/sim.err)"
   else
-    bad "can-dump did not report listening within $((30 * slowness)) s: $(cat /tmp/simdump.err)"
+    bad "can-dump ended or did not report listening within $((2 * slowness)) s: $(cat /tmp/simdump.err)"
     kill $dump 2>/dev/null
   fi
   wait $dump || bad "can-dump of sim: $(cat /tmp/simdump.err)"
@@ -289,7 +301,7 @@ step="booting the VM"
 accel=()
 if [[ -w /dev/kvm ]]; then accel=(-enable-kvm -cpu host); fi
 log="$work/console.log"
-vm_limit_s=$((600 * scale))
+vm_limit_s=$((900 * scale))
 boot_started=$(date +%s.%N)
 timeout "$vm_limit_s" qemu-system-x86_64 "${accel[@]}" -m 512 -nographic -no-reboot \
   -kernel "$vmlinuz" -initrd "$initrd" -append "console=ttyS0 quiet panic=-1" \
