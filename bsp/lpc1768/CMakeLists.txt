@@ -19,3 +19,8 @@ if(CMAKE_CROSSCOMPILING AND WIMU_BOARD STREQUAL "lpc1768")
   target_link_libraries(wimu_bsp_lpc1768 PUBLIC wimu_lpc1768_drivers wimu_bsp_interfaces)
   set(WIMU_LPC1768_LINKER_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/lpc1768.ld CACHE INTERNAL "")
 endif()
+
+# The emulated board that runs the real image in the tests (host only).
+if(WIMU_HOST_BUILD)
+  add_subdirectory(emulator)
+endif()
