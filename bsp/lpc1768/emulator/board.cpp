@@ -371,6 +371,7 @@ void Board::service() {
   while (!injections_.empty() && injections_.front().at_ps <= now_ps_ && !reset_requested_) {
     const Injection i = injections_.front();
     injections_.erase(injections_.begin());
+    injected_.push_back({now_ps_, i.nmi, pc()});
     if (i.nmi) {
       scs_.set_pending(exception::kNmi);
     } else {

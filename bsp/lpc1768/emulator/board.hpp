@@ -78,6 +78,13 @@ struct ResetRecord {
   ResetKind kind = ResetKind::power_on;
 };
 
+// An injected event as it happened: when, and the PC it interrupted (the stacked PC).
+struct InjectionRecord {
+  Picoseconds at_ps = 0;
+  bool nmi = false;
+  std::uint32_t pc = 0;
+};
+
 struct CoreCounters {
   std::uint64_t instructions = 0;
   std::uint64_t exceptions_taken = 0;
@@ -132,6 +139,7 @@ class Board final : public ChipContext, private MemoryBus {
   [[nodiscard]] hostsim::VirtualClock& device_clock() { return device_clock_; }
   [[nodiscard]] const CoreCounters& counters() const { return counters_; }
   [[nodiscard]] const std::vector<ResetRecord>& resets() const { return resets_; }
+  [[nodiscard]] const std::vector<InjectionRecord>& injected() const { return injected_; }
   [[nodiscard]] const ElfImage& image() const { return image_; }
   [[nodiscard]] std::uint32_t pc() const;
   // Called for every executed basic block with its start address and instruction count (the
@@ -211,6 +219,7 @@ class Board final : public ChipContext, private MemoryBus {
   std::unordered_map<std::uint32_t, std::uint32_t> block_instructions_;
   std::vector<Injection> injections_;
   std::vector<ResetRecord> resets_;
+  std::vector<InjectionRecord> injected_;
   CoreCounters counters_{};
   ElfImage image_;
   std::function<void(std::uint32_t, std::uint32_t)> block_observer_;

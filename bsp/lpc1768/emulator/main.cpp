@@ -223,8 +223,25 @@ int run(const Options& opt) {
   std::printf("i2c_starts=%u\ni2c_address_nacks=%u\n", board.i2c().counters().starts,
               board.i2c().counters().address_nacks);
   std::printf("sensor_conversions=%u\n", sensor.counters().temperature_conversions + sensor.counters().pressure_conversions);
+  // With the first byte the unit sent after each reset (a frame delimiter lets the host drop
+  // the frame the reset cut off).
+  const auto& sent = board.uart().sent();
+  const auto& sent_at = board.uart().sent_at_ps();
   for (const ResetRecord& r : board.resets()) {
-    std::printf("reset t_s=%.6f cause=%s\n", ps_to_seconds(r.at_ps), reset_name(r.kind));
+    std::string first = "none";
+    for (std::size_t i = 0; i < sent.size(); ++i) {
+      if (sent_at[i] > r.at_ps) {
+        char b[8];
+        std::snprintf(b, sizeof b, "0x%02x", sent[i]);
+        first = b;
+        break;
+      }
+    }
+    std::printf("reset t_s=%.6f cause=%s first_byte=%s\n", ps_to_seconds(r.at_ps), reset_name(r.kind),
+                first.c_str());
+  }
+  for (const InjectionRecord& i : board.injected()) {
+    std::printf("injected t_s=%.6f kind=%s pc=0x%08x\n", ps_to_seconds(i.at_ps), i.nmi ? "nmi" : "bus_fault", i.pc);
   }
   if (!opt.frames_out.empty()) write_frames(opt.frames_out, board.uart());
   std::fflush(stdout);
