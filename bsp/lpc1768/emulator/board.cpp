@@ -90,8 +90,10 @@ Board::Board(const BoardConfig& config)
   check(uc_ctl_set_cpu_model(uc_, UC_CPU_ARM_CORTEX_M3), "CPU model Cortex-M3");
   check(uc_mem_map(uc_, kFlashBase, kFlashBytes, UC_PROT_READ | UC_PROT_EXEC), "map flash");
   check(uc_mem_map(uc_, IapRom::kRomBase, IapRom::kRomBytes, UC_PROT_READ | UC_PROT_EXEC), "map boot ROM");
-  check(uc_mem_map(uc_, kSramBase, kSramBytes, UC_PROT_ALL), "map SRAM");
-  check(uc_mem_map(uc_, kAhbSramBase, kAhbSramBytes, UC_PROT_ALL), "map AHB SRAM");
+  sram_.assign(kSramBytes, 0);
+  ahb_sram_.assign(kAhbSramBytes, 0);
+  check(uc_mem_map_ptr(uc_, kSramBase, kSramBytes, UC_PROT_ALL, sram_.data()), "map SRAM");
+  check(uc_mem_map_ptr(uc_, kAhbSramBase, kAhbSramBytes, UC_PROT_ALL, ahb_sram_.data()), "map AHB SRAM");
   // The IAP entry returns at once (bx lr); its work is done by the hook on its address.
   const std::uint8_t bx_lr[2] = {0x70, 0x47};
   check(uc_mem_write(uc_, IapRom::kEntry, bx_lr, sizeof bx_lr), "write boot ROM");
@@ -170,20 +172,33 @@ bool Board::write(std::uint32_t address, const std::uint8_t* data, std::size_t l
   return ok;
 }
 
+std::uint8_t* Board::ram_at(std::uint32_t address, std::size_t length) {
+  if (address >= kSramBase && address - kSramBase + length <= kSramBytes) return &sram_[address - kSramBase];
+  if (address >= kAhbSramBase && address - kAhbSramBase + length <= kAhbSramBytes) {
+    return &ahb_sram_[address - kAhbSramBase];
+  }
+  return nullptr;
+}
+
 std::uint32_t Board::read32(std::uint32_t address) {
   std::uint8_t b[4] = {};
-  if (!read(address, b, 4)) fail("core: read of an address outside memory", address);
+  if (const std::uint8_t* p = ram_at(address, 4)) {
+    std::memcpy(b, p, 4);
+  } else if (!read(address, b, 4)) {
+    fail("core: read of an address outside memory", address);
+  }
   return static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 | static_cast<std::uint32_t>(b[2]) << 16 | static_cast<std::uint32_t>(b[3]) << 24;
 }
 
 void Board::write32(std::uint32_t address, std::uint32_t value) {
   const std::uint8_t b[4] = {static_cast<std::uint8_t>(value), static_cast<std::uint8_t>(value >> 8),
                              static_cast<std::uint8_t>(value >> 16), static_cast<std::uint8_t>(value >> 24)};
-  const bool in_ram = (address >= kSramBase && address + 4 <= kSramBase + kSramBytes) ||
-                      (address >= kAhbSramBase && address + 4 <= kAhbSramBase + kAhbSramBytes);
-  if (!in_ram || !write(address, b, 4)) {
+  std::uint8_t* p = ram_at(address, 4);
+  if (p == nullptr) {
     fail("core: exception frame outside RAM (stack overflow?)", address);
+    return;
   }
+  std::memcpy(p, b, 4);
 }
 
 void Board::scan_wfi(const ElfImage& image) {
@@ -416,8 +431,8 @@ void Board::perform_reset(ResetKind kind) {
       x ^= x << 5;
       b = static_cast<std::uint8_t>(x >> 11);
     }
-    uc_mem_write(uc_, kSramBase, noise.data(), noise.size());
-    uc_mem_write(uc_, kAhbSramBase, noise.data(), noise.size());
+    std::copy(noise.begin(), noise.end(), sram_.begin());  // in place: Unicorn holds the buffer
+    std::copy(noise.begin(), noise.end(), ahb_sram_.begin());
   }
   sleeping_ = spinning_ = false;
   const std::uint32_t sp = read32(kFlashBase);

@@ -193,7 +193,13 @@ class Board final : public ChipContext, private MemoryBus {
   void throw_if_failed();
   void scan_wfi(const ElfImage& image);
 
+  // Host memory behind the two SRAM regions (uc_mem_map_ptr): exception frames are written here
+  // directly, without Unicorn's per-write check for translated code (the image runs from flash).
+  [[nodiscard]] std::uint8_t* ram_at(std::uint32_t address, std::size_t length);
+
   BoardConfig config_;
+  std::vector<std::uint8_t> sram_;
+  std::vector<std::uint8_t> ahb_sram_;
   uc_struct* uc_ = nullptr;
   Picoseconds now_ps_ = 0;
   Picoseconds instruction_ps_ = 250'000;

@@ -11,7 +11,9 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <map>
 #include <optional>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,7 @@ struct Options {
   std::string flash_state;
   std::vector<double> nmi_at_s;
   std::vector<double> bus_fault_at_s;
+  std::string profile_out;
   double cpi = 1.0;
 };
 
@@ -179,6 +182,17 @@ int run(const Options& opt) {
   for (double t : opt.nmi_at_s) board.inject_nmi(to_ps(t));
   for (double t : opt.bus_fault_at_s) board.inject_bus_fault(to_ps(t), 0x40008000u);
 
+  // Flat profile: executed instructions per function of the image.
+  std::unordered_map<std::uint32_t, const ElfSymbol*> block_function;
+  std::map<std::string, std::uint64_t> function_instructions;
+  if (!opt.profile_out.empty()) {
+    board.set_block_observer([&](std::uint32_t address, std::uint32_t n) {
+      auto it = block_function.find(address);
+      if (it == block_function.end()) it = block_function.emplace(address, board.image().function_at(address)).first;
+      function_instructions[it->second != nullptr ? it->second->name : "(outside the image's functions)"] += n;
+    });
+  }
+
   int status = 0;
   std::string failure;
   board.power_on();
@@ -244,6 +258,12 @@ int run(const Options& opt) {
     std::printf("injected t_s=%.6f kind=%s pc=0x%08x\n", ps_to_seconds(i.at_ps), i.nmi ? "nmi" : "bus_fault", i.pc);
   }
   if (!opt.frames_out.empty()) write_frames(opt.frames_out, board.uart());
+  if (!opt.profile_out.empty()) {
+    std::ofstream out(opt.profile_out);
+    out << "function,instructions\n";
+    for (const auto& [name, n] : function_instructions) out << name << ',' << n << '\n';
+    if (!out) throw std::runtime_error(opt.profile_out + ": cannot write");
+  }
   std::fflush(stdout);
   if (status != 0) std::fprintf(stderr, "lpc1768-emu: FAIL: %s\n", failure.c_str());
   return status;
@@ -268,6 +288,7 @@ int main(int argc, char** argv) {
                  "the unit's 512 KiB flash: read at power-on when the file exists, written at the end");
   app.add_option("--nmi-at", opt.nmi_at_s, "assert NMI at these emulated seconds");
   app.add_option("--bus-fault-at", opt.bus_fault_at_s, "a precise bus error at these emulated seconds");
+  app.add_option("--profile-out", opt.profile_out, "write executed instructions per function (CSV)");
   app.add_option("--cpi", opt.cpi, "CPU cycles per instruction")->capture_default_str()->check(CLI::Range(0.5, 10.0));
   CLI11_PARSE(app, argc, argv);
   try {

@@ -53,8 +53,14 @@ class Run:
         self.sensor_log = os.path.join(work, tag + ".sensor.csv")
         cmd = [args.emu, args.elf, "--seconds", str(seconds), "--uart-out", self.capture,
                "--frames-out", self.frames_path, "--sensor-log", self.sensor_log] + extra
+        # Unicorn 2.0.1 allocates in its store helper on every guest store to RAM; under ASan the
+        # allocation stacks and the quarantine of those blocks make the run four times slower.
+        # The emulator keeps ASan and UBSan; only those two bookkeeping options are lowered.
+        env = dict(os.environ)
+        env["ASAN_OPTIONS"] = ":".join(filter(None, [env.get("ASAN_OPTIONS", ""),
+                                                     "malloc_context_size=0", "quarantine_size_mb=0"]))
         start = time.monotonic()
-        p = subprocess.run(cmd, capture_output=True, text=True)
+        p = subprocess.run(cmd, capture_output=True, text=True, env=env)
         self.wall_s = time.monotonic() - start
         self.status = p.returncode
         self.stderr = p.stderr
