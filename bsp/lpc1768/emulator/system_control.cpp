@@ -87,11 +87,11 @@ std::uint32_t SystemControl::pclk_hz(std::uint8_t reg, std::uint8_t shift) const
   }
 }
 
-void SystemControl::update_cclk(std::uint32_t address) {
+void SystemControl::update_cclk(std::uint32_t offset) {
   const std::uint64_t source = pll_connected_ ? fcco_hz() : pll_input_hz();
   const auto cclk = static_cast<std::uint32_t>(source / (cclkcfg_ + 1u));
   if (cclk > kCclkMaxHz) {
-    fail(("CCLK " + std::to_string(cclk) + " Hz above 100 MHz (UM10360 4.7.1)").c_str(), address);
+    fail(("CCLK " + std::to_string(cclk) + " Hz above 100 MHz (UM10360 4.7.1)").c_str(), offset);
     return;
   }
   // FLASHTIM + 1 CPU clocks per flash access; table 588 asks for one per started 20 MHz.
@@ -101,7 +101,7 @@ void SystemControl::update_cclk(std::uint32_t address) {
     fail(("FLASHCFG gives " + std::to_string(configured) + " flash clocks, CCLK " +
           std::to_string(cclk) + " Hz needs " + std::to_string(needed) + " (UM10360 table 588)")
              .c_str(),
-         address);
+         offset);
     return;
   }
   if (cclk != cclk_hz_) {
@@ -154,7 +154,7 @@ void SystemControl::apply_feed() {
   }
   pll_enabled_ = enable;
   pll_connected_ = connect;
-  update_cclk(kBase + 0x08C);
+  update_cclk(0x08C);
 }
 
 Picoseconds SystemControl::next_event_ps() const { return kNever; }
@@ -211,7 +211,7 @@ void SystemControl::write(std::uint32_t offset, std::uint32_t value) {
     return;
   }
   switch (offset) {
-    case 0x000: flashcfg_ = value; update_cclk(kBase + offset); break;
+    case 0x000: flashcfg_ = value; update_cclk(offset); break;
     case 0x080: pll_con_hold_ = value & 3u; break;
     case 0x084: pll_cfg_hold_ = value & 0x00FF7FFFu; break;
     case 0x0A0: case 0x0A4: pll1_[(offset - 0x0A0) / 4] = value; break;
@@ -223,7 +223,7 @@ void SystemControl::write(std::uint32_t offset, std::uint32_t value) {
       pcon_ = value;
       break;
     case 0x0C4: pconp_ = value; chip_.peripheral_changed(); break;
-    case 0x104: cclkcfg_ = value & 0xFFu; update_cclk(kBase + offset); break;
+    case 0x104: cclkcfg_ = value & 0xFFu; update_cclk(offset); break;
     case 0x108: usbclkcfg_ = value; break;
     case 0x10C:
       if (pll_connected_) {
@@ -235,7 +235,7 @@ void SystemControl::write(std::uint32_t offset, std::uint32_t value) {
         return;
       }
       clksrcsel_ = value & 3u;
-      update_cclk(kBase + offset);
+      update_cclk(offset);
       break;
     case 0x140: case 0x148: case 0x14C: ext_[(offset - 0x140) / 4] = value; break;
     case 0x180: rsid_ &= ~(value & 0xFu); break;

@@ -52,7 +52,7 @@ class SystemControl final : public Peripheral {
 
  private:
   void apply_feed();
-  void update_cclk(std::uint32_t address);
+  void update_cclk(std::uint32_t offset);
   [[nodiscard]] std::uint32_t pll_input_hz() const;
   [[nodiscard]] std::uint64_t fcco_hz() const;
   [[nodiscard]] std::uint32_t pll0stat() const;

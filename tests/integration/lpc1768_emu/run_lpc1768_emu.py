@@ -164,9 +164,11 @@ def case_boot(args, work):
         c.expect(all(0.0 < x < 0.025 for x in lag), f"sample lag behind k * 20 ms {min(lag):.4f}..{max(lag):.4f} s")
         # Mid-second samples queue behind no info or status frame: their spacing is the tick's.
         quiet = [s for s in samples if s["index"] % 50 == 25]
-        first, last = quiet[0], quiet[-1]
-        period = (last["t_s"] - first["t_s"]) / (last["index"] - first["index"])
-        c.expect(abs(period - 0.020) < 0.020 * 0.005, f"mean sample period {period:.6f} s, expected 0.020000")
+        if c.expect(len(quiet) >= 2 and quiet[-1]["index"] > quiet[0]["index"],
+                    "fewer than two mid-second samples in order"):
+            first, last = quiet[0], quiet[-1]
+            period = (last["t_s"] - first["t_s"]) / (last["index"] - first["index"])
+            c.expect(abs(period - 0.020) < 0.020 * 0.005, f"mean sample period {period:.6f} s, expected 0.020000")
     c.expect(int(s.get("watchdog_feeds", "0")) >= 99, f"watchdog fed {s.get('watchdog_feeds')} times")
     load = float(s.get("cpu_load", "1"))
     c.expect(0.0 < load < 0.5, f"emulated CPU load {load}")
