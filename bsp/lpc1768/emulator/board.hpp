@@ -8,7 +8,10 @@
 // 0xFFFFFFF1 nested, PC from the vector table at VTOR), exception return (a branch to
 // 0xFFFFFFF1/F9 unstacks the frame; 0xFFFFFFFD, the process stack, is not modelled and fails),
 // priorities and preemption with PRIMASK (nested_interrupts.hpp), no tail-chaining (a second
-// pending exception is entered after the return, with a new frame), WFI (the CPU sleeps until an
+// pending exception is entered after the return, with a new frame), interrupts taken at the
+// first basic-block boundary after they become pending and unmasked (on silicon: after the
+// current instruction; here a few instructions later at most, and never inside a PRIMASK
+// section, since CPSIE ends a block), WFI (the CPU sleeps until an
 // exception would be taken with PRIMASK clear; emulated time jumps to the next event) and the
 // resets (power-on, watchdog, SYSRESETREQ).
 //
@@ -142,6 +145,8 @@ class Board final : public ChipContext, private MemoryBus {
   [[nodiscard]] const std::vector<InjectionRecord>& injected() const { return injected_; }
   [[nodiscard]] const ElfImage& image() const { return image_; }
   [[nodiscard]] std::uint32_t pc() const;
+  // A word of emulated memory (flash, ROM or SRAM), for tests and reports.
+  [[nodiscard]] std::uint32_t peek32(std::uint32_t address) { return read32(address); }
   // Called for every executed basic block with its start address and instruction count (the
   // profile); nullptr = none.
   void set_block_observer(std::function<void(std::uint32_t, std::uint32_t)> observer) {

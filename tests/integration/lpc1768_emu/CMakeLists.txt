@@ -1,8 +1,7 @@
 # The real LPC1768 image on the emulated board (bsp/lpc1768/emulator), label `emulator`. The
 # image lives in its own build tree (preset lpc1768, WIMU_LPC1768_BUILD_DIR), built by the
-# fixture test .image before the cases run; everything runs in emulated time.
-set(WIMU_LPC1768_BUILD_DIR ${WIMU_SOURCE_ROOT}/build/lpc1768 CACHE PATH
-    "Build tree of preset lpc1768 used by the emulator tests")
+# fixture test .image before the cases run (WIMU_LPC1768_BUILD_DIR: tests/CMakeLists.txt);
+# everything runs in emulated time.
 set(script ${CMAKE_CURRENT_SOURCE_DIR}/run_lpc1768_emu.py)
 
 add_test(NAME integration.lpc1768_emu.image
