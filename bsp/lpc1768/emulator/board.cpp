@@ -3,6 +3,7 @@
 #include <unicorn/unicorn.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -241,8 +242,8 @@ std::vector<std::uint8_t> Board::flash() const {
 }
 
 void Board::update_instruction_time() {
-  instruction_ps_ = static_cast<Picoseconds>(config_.cycles_per_instruction *
-                                             static_cast<double>(kPsPerSecond) / cclk_hz() + 0.5);
+  instruction_ps_ = static_cast<Picoseconds>(std::llround(config_.cycles_per_instruction *
+                                                          static_cast<double>(kPsPerSecond) / cclk_hz()));
 }
 
 void Board::fail(const std::string& what, std::uint32_t address) {

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -50,7 +51,7 @@ struct Options {
 };
 
 Picoseconds to_ps(double seconds) {
-  return static_cast<Picoseconds>(seconds * static_cast<double>(kPsPerSecond) + 0.5);
+  return static_cast<Picoseconds>(std::llround(seconds * static_cast<double>(kPsPerSecond)));
 }
 
 std::vector<std::uint8_t> read_file(const std::string& path) {
@@ -272,29 +273,32 @@ int run(const Options& opt) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Run the LPC1768 firmware image on the emulated WIMU board"};
-  Options opt;
-  app.add_option("ELF", opt.elf, "the image (build/lpc1768/wimu-lpc1768.elf)")->required();
-  app.add_option("--seconds", opt.seconds, "emulated seconds to run")->capture_default_str();
-  app.add_option("--uart-out", opt.uart_out, "write the bytes the unit sent on UART1 (a capture for wimu decode)");
-  app.add_option("--frames-out", opt.frames_out, "write the decoded frames, one JSON object a line, with times");
-  app.add_option("--sensor-log", opt.sensor_log, "write every conversion the BMP085 started (t_s,pressure,oss,ut,up)");
-  app.add_option("--commands", opt.commands, "timed commands sent on UART1 ('10.0 method C', as wimu sim --commands)");
-  app.add_option("--scenario", opt.scenario, "static, stairs, circle or fall")->capture_default_str();
-  app.add_option("--seed", opt.seed, "noise and fault seed (hostsim's streams)")->capture_default_str();
-  app.add_option("--faults", opt.faults, "hostsim fault plan, e.g. disappear=3:2,nack=1:5:1");
-  app.add_option("--noise", opt.noise, "noise parameters, e.g. tau=0.7,sigma_c=0.27,sigma_u=0.47");
-  app.add_option("--flash-state", opt.flash_state,
-                 "the unit's 512 KiB flash: read at power-on when the file exists, written at the end");
-  app.add_option("--nmi-at", opt.nmi_at_s, "assert NMI at these emulated seconds");
-  app.add_option("--bus-fault-at", opt.bus_fault_at_s, "a precise bus error at these emulated seconds");
-  app.add_option("--profile-out", opt.profile_out, "write executed instructions per function (CSV)");
-  app.add_option("--cpi", opt.cpi, "CPU cycles per instruction")->capture_default_str()->check(CLI::Range(0.5, 10.0));
-  CLI11_PARSE(app, argc, argv);
   try {
+    CLI::App app{"Run the LPC1768 firmware image on the emulated WIMU board"};
+    Options opt;
+    app.add_option("ELF", opt.elf, "the image (build/lpc1768/wimu-lpc1768.elf)")->required();
+    app.add_option("--seconds", opt.seconds, "emulated seconds to run")->capture_default_str();
+    app.add_option("--uart-out", opt.uart_out, "write the bytes the unit sent on UART1 (a capture for wimu decode)");
+    app.add_option("--frames-out", opt.frames_out, "write the decoded frames, one JSON object a line, with times");
+    app.add_option("--sensor-log", opt.sensor_log, "write every conversion the BMP085 started (t_s,pressure,oss,ut,up)");
+    app.add_option("--commands", opt.commands, "timed commands sent on UART1 ('10.0 method C', as wimu sim --commands)");
+    app.add_option("--scenario", opt.scenario, "static, stairs, circle or fall")->capture_default_str();
+    app.add_option("--seed", opt.seed, "noise and fault seed (hostsim's streams)")->capture_default_str();
+    app.add_option("--faults", opt.faults, "hostsim fault plan, e.g. disappear=3:2,nack=1:5:1");
+    app.add_option("--noise", opt.noise, "noise parameters, e.g. tau=0.7,sigma_c=0.27,sigma_u=0.47");
+    app.add_option("--flash-state", opt.flash_state,
+                   "the unit's 512 KiB flash: read at power-on when the file exists, written at the end");
+    app.add_option("--nmi-at", opt.nmi_at_s, "assert NMI at these emulated seconds");
+    app.add_option("--bus-fault-at", opt.bus_fault_at_s, "a precise bus error at these emulated seconds");
+    app.add_option("--profile-out", opt.profile_out, "write executed instructions per function (CSV)");
+    app.add_option("--cpi", opt.cpi, "CPU cycles per instruction")->capture_default_str()->check(CLI::Range(0.5, 10.0));
+    CLI11_PARSE(app, argc, argv);
     return run(opt);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lpc1768-emu: %s\n", e.what());
+    return 1;
+  } catch (...) {
+    std::fprintf(stderr, "lpc1768-emu: unexpected error\n");
     return 1;
   }
 }

@@ -79,7 +79,7 @@ int NestedInterrupts::takeable(int execution_priority) const {
 }
 
 void NestedInterrupts::set_irq_line(int irq, bool asserted) {
-  const auto e = static_cast<std::size_t>(exception::kFirstIrq + irq);
+  const std::size_t e = static_cast<std::size_t>(exception::kFirstIrq) + static_cast<std::size_t>(irq);
   line_[e] = asserted;
   if (asserted && !is_active_[e]) pending_[e] = true;
 }
@@ -160,7 +160,7 @@ std::uint32_t NestedInterrupts::read(std::uint32_t offset) {
     case 0xD18: case 0xD1C: case 0xD20: {
       std::uint32_t v = 0;
       for (std::uint32_t b = 0; b < 4; ++b) {
-        const auto e = static_cast<std::size_t>(4 + (offset - 0xD18) + b);
+        const std::size_t e = std::size_t{4} + (offset - 0xD18) + b;
         v |= static_cast<std::uint32_t>(priority_[e]) << (8 * b);
       }
       return v;
@@ -189,10 +189,10 @@ std::uint32_t NestedInterrupts::read(std::uint32_t offset) {
 
 void NestedInterrupts::write_byte(std::uint32_t offset, std::uint8_t value) {
   if (offset >= 0x400 && offset < 0x423) {
-    const auto e = static_cast<std::size_t>(exception::kFirstIrq + (offset - 0x400));
+    const std::size_t e = static_cast<std::size_t>(exception::kFirstIrq) + (offset - 0x400);
     if (e < exception::kCount) priority_[e] = static_cast<std::uint8_t>(value & kPriorityMask);
   } else if (offset >= 0xD18 && offset < 0xD24) {
-    const auto e = static_cast<std::size_t>(4 + (offset - 0xD18));
+    const std::size_t e = std::size_t{4} + (offset - 0xD18);
     priority_[e] = static_cast<std::uint8_t>(value & kPriorityMask);
   } else {
     chip_.fail("byte write to a system control space register that takes words", kBase + offset);
