@@ -25,15 +25,34 @@ std::string candump_line(std::uint64_t time_us, const std::string& interface_nam
   return line;
 }
 
+namespace {
+
+void check_interface_name(const std::string& name) {
+  if (name.empty() || name.find_first_of(" \t#()") != std::string::npos) {
+    throw CandumpError("invalid interface name '" + name + "' for a candump log");
+  }
+}
+
+}  // namespace
+
+CandumpWriter::CandumpWriter(std::FILE* file, std::string name, const VirtualClock& clock,
+                             std::string interface_name, std::uint64_t epoch_s)
+    : path_(std::move(name)),
+      file_(file),
+      clock_(clock),
+      interface_name_(std::move(interface_name)),
+      epoch_us_(epoch_s * 1000000u) {
+  check_interface_name(interface_name_);
+  if (file_ == nullptr) throw CandumpError("no file for the candump log '" + path_ + "'");
+}
+
 CandumpWriter::CandumpWriter(const std::string& path, const VirtualClock& clock,
                              std::string interface_name, std::uint64_t epoch_s)
     : path_(path),
       clock_(clock),
       interface_name_(std::move(interface_name)),
       epoch_us_(epoch_s * 1000000u) {
-  if (interface_name_.empty() || interface_name_.find_first_of(" \t#()") != std::string::npos) {
-    throw CandumpError("invalid interface name '" + interface_name_ + "' for a candump log");
-  }
+  check_interface_name(interface_name_);
   if (path == "-") {
     file_ = stdout;
   } else {

@@ -33,6 +33,10 @@ class CandumpWriter final : public bsp::CanBus {
   // Opens (truncates) `path`; "-" is stdout. Throws CandumpError with a one-line message.
   CandumpWriter(const std::string& path, const VirtualClock& clock,
                 std::string interface_name = "can0", std::uint64_t epoch_s = 0);
+  // Writes to `file`, which the caller opened and closes (e.g. a temporary file it renames
+  // once the whole log is written); `name` names it in messages.
+  CandumpWriter(std::FILE* file, std::string name, const VirtualClock& clock,
+                std::string interface_name = "can0", std::uint64_t epoch_s = 0);
   ~CandumpWriter();
   CandumpWriter(const CandumpWriter&) = delete;
   CandumpWriter& operator=(const CandumpWriter&) = delete;
@@ -41,7 +45,8 @@ class CandumpWriter final : public bsp::CanBus {
   bool receive(bsp::CanFrame& frame) override;  // nothing arrives on a log: always false
   [[nodiscard]] bsp::CanErrorCounters counters() const override { return counters_; }
 
-  // Flushes and closes; throws CandumpError when the data could not be written.
+  // Flushes and closes (a file it opened); throws CandumpError when the data could not be
+  // written.
   void close();
   [[nodiscard]] std::uint64_t frames_written() const { return frames_written_; }
 

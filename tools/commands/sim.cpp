@@ -199,13 +199,16 @@ int run(const Options& opt) {
   }
 
   std::unique_ptr<hostsim::SocketCanBus> socketcan;
+  std::unique_ptr<output::AtomicFile> candump_file;
   std::unique_ptr<hostsim::CandumpWriter> candump;
   try {
     if (!opt.can.empty()) {
       socketcan = std::make_unique<hostsim::SocketCanBus>(opt.can);
       can_forwarder.target = socketcan.get();
     } else if (!opt.candump.empty()) {
-      candump = std::make_unique<hostsim::CandumpWriter>(opt.candump, unit.clock());
+      candump_file = std::make_unique<output::AtomicFile>(opt.candump, "candump log");
+      candump = std::make_unique<hostsim::CandumpWriter>(candump_file->file(), opt.candump,
+                                                         unit.clock());
       can_forwarder.target = candump.get();
     }
   } catch (const std::exception& e) {
@@ -256,12 +259,20 @@ int run(const Options& opt) {
     if (truth && !truth->ok()) throw Error("writing the truth CSV " + opt.truth + " failed");
   }
   // Interrupted (Ctrl-C) runs keep what was simulated: the files are whole up to that instant.
-  // Both files or neither: every write is checked before either name changes.
-  if (capture) capture->finish();
-  if (truth_file) truth_file->finish();
-  if (capture) capture->publish();
-  if (truth_file) truth_file->publish();
-  if (candump) candump->close();
+  // Every file or none: every write is checked before any name changes.
+  if (candump) {
+    try {
+      candump->close();
+    } catch (const std::exception& e) {
+      throw Error(e.what());
+    }
+  }
+  for (const auto* file : {&capture, &truth_file, &candump_file}) {
+    if (*file) (*file)->finish();
+  }
+  for (const auto* file : {&capture, &truth_file, &candump_file}) {
+    if (*file) (*file)->publish();
+  }
   std::fprintf(stderr, "wimu sim: %s, %.1f s simulated, %u samples, %llu bytes\n",
                opt.scenario.c_str(), static_cast<double>(unit.clock().now_us64()) / 1e6,
                unit.app().samples_produced(),

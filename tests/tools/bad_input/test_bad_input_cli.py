@@ -173,6 +173,8 @@ full_disk = [
     (["identify", static_csv, "--quiet", "--windows-out", path("full-windows.csv")], [path("full-windows.csv")], 1024),
     (["allan", static_csv, "--out", path("full-allan.csv")], [path("full-allan.csv")], 300),
     (["design", model, "--out", path("full-filter.json")], [path("full-filter.json")], 200),
+    (["sim", "--scenario", "static", "--seconds", "4", "--out", path("full-can-cap.bin"), "--candump", path("full-candump.log")],
+     [path("full-can-cap.bin"), path("full-candump.log")], 4096),
 ]
 for args, outputs, limit in full_disk:
     what = " ".join(a if not a.startswith(work) else os.path.basename(a) for a in args[:2])
@@ -187,7 +189,8 @@ for args, outputs, limit in full_disk:
 for args in (["design", model, "--out", "/dev/full"],
              ["sim", "--scenario", "static", "--seconds", "1", "--out", path("devfull-cap.bin"), "--truth", "/dev/full"],
              ["decode", capture, "--out", "/dev/full"],
-             ["identify", static_csv, "--quiet", "--json", "/dev/full"]):
+             ["identify", static_csv, "--quiet", "--json", "/dev/full"],
+             ["sim", "--scenario", "static", "--seconds", "1", "--out", path("devfull-can-cap.bin"), "--candump", "/dev/full"]):
     before = listing()
     r = run(*args)
     check(r.returncode != 0 and "/dev/full" in r.stderr, f"{args[0]} writing /dev/full fails: rc {r.returncode} {r.stderr.strip()}")
