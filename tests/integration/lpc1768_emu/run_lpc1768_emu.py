@@ -113,15 +113,32 @@ def expect_delimiter_first(c, run):
 
 
 def wimu_verify(c, args, run, min_samples):
-    p = subprocess.run([args.wimu, "replay", run.capture, "--verify"], capture_output=True, text=True)
+    """`wimu replay --verify` recomputes every sample bit for bit, except exactly the samples the
+    unit flagged "sensor not ready" (nothing was computed for them: the unit boots, or the chip
+    is away); those are accepted with --allow-unchecked only when that is their one reason."""
+    not_ready = sum(1 for s in run.samples() if s["flags"] & NOT_READY)
+    cmd = [args.wimu, "replay", run.capture, "--verify"] + (["--allow-unchecked"] if not_ready else [])
+    p = subprocess.run(cmd, capture_output=True, text=True)
     m = re.search(r"^(\d+) samples, (\d+) mismatches$", p.stdout, re.M)
-    if not c.expect(p.returncode == 0 and m is not None,
+    t = re.search(r"^(\d+) fully recomputed, (\d+) partly checked, (\d+) not checkable "
+                  r"\(of (\d+) samples in the capture\)$", p.stdout, re.M)
+    if not c.expect(p.returncode == 0 and m is not None and t is not None,
                     f"wimu replay --verify failed ({p.returncode}): {p.stdout[-300:]} {p.stderr[-300:]}"):
         return
     n, mismatches = int(m.group(1)), int(m.group(2))
-    print(f"  wimu replay --verify: {n} samples, {mismatches} mismatches")
+    full, partly, unchecked, total = (int(g) for g in t.groups())
+    print(f"  wimu replay --verify: {n} samples, {mismatches} mismatches; {full} fully recomputed, "
+          f"{unchecked} not checkable ({not_ready} flagged sensor-not-ready) of {total}")
     c.expect(mismatches == 0, f"{mismatches} samples differ from their recomputation")
-    c.expect(n >= min_samples, f"replay verified {n} samples, expected at least {min_samples}")
+    c.expect(total >= min_samples, f"replay saw {total} samples, expected at least {min_samples}")
+    c.expect(partly == 0 and n == full and full + unchecked == total,
+             f"not every sample was fully recomputed: {full} full, {partly} partly of {total}")
+    c.expect(unchecked == not_ready,
+             f"{unchecked} samples not checkable, but the unit flagged {not_ready} as sensor-not-ready")
+    if unchecked:
+        c.expect(re.search(rf"^not checkable: {unchecked} sensor not ready \(the unit computed nothing\)$",
+                           p.stdout, re.M) is not None,
+                 f"samples not checkable for another reason than sensor-not-ready: {p.stdout[-300:]}")
     csv = run.capture + ".csv"
     p = subprocess.run([args.wimu, "decode", run.capture, "--out", csv], capture_output=True, text=True)
     if c.expect(p.returncode == 0, f"wimu decode failed: {p.stderr[-300:]}"):
