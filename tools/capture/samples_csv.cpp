@@ -102,20 +102,14 @@ std::vector<std::string> samples_csv_cells(const fp::SampleMessage& s, std::uint
   return cells;
 }
 
-SamplesCsvSummary write_samples_csv(const Capture& capture, const std::string& path) {
-  SamplesCsvSummary summary;
-  csv::CsvWriter writer(path);
-  if (const fp::InfoMessage* info = latest_calibrated_info(capture)) {
-    writer.comment(calibration_comment(*info));
-    summary.calibration_written = true;
-  }
-  writer.header(samples_csv_columns());
-  // The rate in force: the latest info frame so far, or before the first one, the first one.
+bool for_each_samples_csv_row(const Capture& capture,
+                              const std::function<void(const std::vector<std::string>&)>& row) {
   std::uint16_t rate_hz = fw::settings::kSampleRateHz;
+  bool rate_from_info = false;
   for (const DecodedMessage& m : capture.messages) {
     if (const auto* info = std::get_if<fp::InfoMessage>(&m.message)) {
       rate_hz = info->sample_rate_hz;
-      summary.rate_from_info = true;
+      rate_from_info = true;
       break;
     }
   }
@@ -126,7 +120,21 @@ SamplesCsvSummary write_samples_csv(const Capture& capture, const std::string& p
     }
     const auto* sample = std::get_if<fp::SampleMessage>(&m.message);
     if (sample == nullptr) continue;
-    for (const std::string& cell : samples_csv_cells(*sample, rate_hz)) {
+    row(samples_csv_cells(*sample, rate_hz));
+  }
+  return rate_from_info;
+}
+
+SamplesCsvSummary write_samples_csv(const Capture& capture, const std::string& path) {
+  SamplesCsvSummary summary;
+  csv::CsvWriter writer(path);
+  if (const fp::InfoMessage* info = latest_calibrated_info(capture)) {
+    writer.comment(calibration_comment(*info));
+    summary.calibration_written = true;
+  }
+  writer.header(samples_csv_columns());
+  summary.rate_from_info = for_each_samples_csv_row(capture, [&](const std::vector<std::string>& cells) {
+    for (const std::string& cell : cells) {
       if (cell.empty()) {
         writer.cell_empty();
       } else {
@@ -135,7 +143,7 @@ SamplesCsvSummary write_samples_csv(const Capture& capture, const std::string& p
     }
     writer.end_row();
     ++summary.rows;
-  }
+  });
   writer.close();
   return summary;
 }

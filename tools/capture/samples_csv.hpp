@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,12 @@ bool parse_q16_m(const std::string& text, std::int32_t& value_q16_m);
 // The 11 cells of one row, in samples_csv_columns() order.
 [[nodiscard]] std::vector<std::string> samples_csv_cells(const fw::protocol::SampleMessage& sample,
                                                          std::uint16_t sample_rate_hz);
+
+// Calls `row` with the cells of each sample of `capture`, in stream order, each timed at the
+// sample rate in force (the latest info frame so far; before the first one, the first one;
+// 50 Hz without any). Returns whether an info frame gave the rate.
+bool for_each_samples_csv_row(const Capture& capture,
+                              const std::function<void(const std::vector<std::string>&)>& row);
 
 struct SamplesCsvSummary {
   std::size_t rows = 0;

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <variant>
 
 #include "drivers/bmp085/bmp085_calibration.hpp"
 #include "drivers/bmp085/bmp085_compensation.hpp"
@@ -14,7 +13,6 @@
 #include "dsp/isa_altitude.hpp"
 #include "dsp/reference/isa_altitude_reference.hpp"
 #include "firmware/sample_flags.hpp"
-#include "firmware/settings/settings.hpp"
 #include "tools/cli/command_registry.hpp"
 #include "tools/capture/capture_reader.hpp"
 #include "tools/capture/samples_csv.hpp"
@@ -220,24 +218,10 @@ LoadedInput load_input(const std::string& path) {
   const auto& columns = capture::samples_csv_columns();
   for (std::size_t i = 0; i < columns.size(); ++i) text += (i ? "," : "") + columns[i];
   text += "\n";
-  std::uint16_t rate_hz = fw::settings::kSampleRateHz;
-  for (const auto& m : cap.messages) {
-    if (const auto* info = std::get_if<fw::protocol::InfoMessage>(&m.message)) {
-      rate_hz = info->sample_rate_hz;
-      break;
-    }
-  }
-  for (const auto& m : cap.messages) {
-    if (const auto* info = std::get_if<fw::protocol::InfoMessage>(&m.message)) {
-      rate_hz = info->sample_rate_hz;
-      continue;
-    }
-    const auto* sample = std::get_if<fw::protocol::SampleMessage>(&m.message);
-    if (sample == nullptr) continue;
-    const auto cells = capture::samples_csv_cells(*sample, rate_hz);
+  capture::for_each_samples_csv_row(cap, [&text](const std::vector<std::string>& cells) {
     for (std::size_t i = 0; i < cells.size(); ++i) text += (i ? "," : "") + cells[i];
     text += "\n";
-  }
+  });
   LoadedInput out = load_csv_table(csv::parse_csv(text, path + " (line of its `wimu decode` CSV)"));
   out.kind = InputKind::capture;
   out.notes.insert(out.notes.begin(), "format: capture (decoded as `wimu decode` does: " + capture::describe(cap.stats) + ")");
